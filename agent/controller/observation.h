@@ -1,0 +1,51 @@
+// Plain values the controller sees and produces: no LCM, no ODE, no clock.
+// Frames follow REP-103: world x/y on the ground, z up, yaw counter-clockwise;
+// robot frame x forward, y left.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace fleet::agent {
+
+// What a ray hit; numbers match fleet::ray_reading_t::HIT_*.
+enum class HitKind : int8_t { kNone = 0, kStatic = 1, kMoving = 2, kRobot = 3 };
+
+struct RayReading {
+  double angle_rad{};    // direction in the robot frame, CCW positive
+  double max_range_m{};  // reach from the robot centre
+  double range_m{};      // measured from the robot centre; max_range_m when nothing hit
+  HitKind hit{HitKind::kNone};
+};
+
+struct Observation {
+  double x_m{};
+  double y_m{};
+  double yaw_rad{};
+  double forward_speed_mps{};  // robot-frame x velocity
+  double lateral_speed_mps{};  // robot-frame y velocity
+  double yaw_rate_radps{};
+  double goal_x_m{};
+  double goal_y_m{};
+  std::vector<RayReading> rays;  // in the canonical order of sensor_layout.h
+};
+
+// Thesis behaviors; numbers match fleet::robot_command_t::BEHAVIOR_*.
+enum class Behavior : int8_t {
+  kGoalSeeking = 0,
+  kForwardMove = 1,
+  kBackwardMove = 2,
+  kFollowWall = 3,
+  kVeryClose = 4,
+  kStop = 5,
+};
+
+struct Command {
+  double forward_force_n{};   // at the centre, along robot x
+  double turn_force_n{};      // at the front lever, along robot y (+ turns left)
+  double linear_damping{};    // [1/s], applied by the world
+  Behavior behavior{Behavior::kStop};
+  uint32_t active_rays_mask{};  // bit i: ray i under its threshold
+};
+
+}  // namespace fleet::agent

@@ -1,0 +1,5 @@
+# fleet_warnings(<target>): the warning set for our own code.
+function(fleet_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
+                                           -Wno-unused-parameter)
+endfunction()

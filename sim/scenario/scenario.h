@@ -1,0 +1,88 @@
+// A scenario as plain values: what the world is built from. Parsing lives in
+// scenario_parser.h; generators are expanded at parse time, so `boxes` holds
+// every static box of the run. Units SI, frames REP-103 (x, y on the ground, z
+// up, yaw counter-clockwise); the thesis' (x, z) ground plane maps to our (x, y).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace fleet::sim {
+
+struct ArenaSpec {
+  double size_x_m{60.0};       // full extent of the floor along x, centred on the origin
+  double size_y_m{60.0};
+  bool walls{true};            // four boundary walls just inside the extent
+  double wall_height_m{2.0};
+  double wall_thickness_m{1.0};
+};
+
+struct BoxSpec {
+  Eigen::Vector3d center_m{Eigen::Vector3d::Zero()};  // z: centre height; a box resting on the floor has z = half z
+  Eigen::Vector3d half_extents_m{Eigen::Vector3d::Ones()};
+  double yaw_rad{0.0};
+};
+
+enum class MovingPattern { kBackAndForth, kLoop, kRandomWalk };
+
+struct MovingObstacleSpec {
+  MovingPattern pattern{MovingPattern::kBackAndForth};
+  std::vector<Eigen::Vector2d> waypoints_m;        // back-and-forth: 2 points; loop: >= 2
+  Eigen::Vector2d region_min_m{Eigen::Vector2d::Zero()};  // random walk region
+  Eigen::Vector2d region_max_m{Eigen::Vector2d::Zero()};
+  double speed_mps{1.0};
+  Eigen::Vector3d half_extents_m{0.5, 0.5, 0.5};
+  uint64_t seed{0};                                 // random walk; 0 = derived from scenario seed and index
+};
+
+struct RobotSpec {
+  Eigen::Vector2d start_m{Eigen::Vector2d::Zero()};
+  double start_yaw_rad{0.0};
+  Eigen::Vector2d goal_m{Eigen::Vector2d::Zero()};
+  std::string controller;                        // empty: the run's default
+  std::map<std::string, double> controller_params;  // overrides, names as fleet-agent --help lists
+};
+
+struct RaySpec {
+  std::string name;        // one of agent/sensor_layout.h names for the thesis controller
+  double angle_rad{0.0};   // in the robot frame, CCW positive
+  double max_range_m{5.0};
+};
+
+struct SensorSpec {
+  std::vector<RaySpec> rays;     // default: the seven thesis sensors
+  double height_m{0.5};          // sensor plane height above the floor
+  double noise_sigma_m{0.0};     // Gaussian range noise
+  double dropout_prob{0.0};      // probability a ray reports nothing
+};
+
+struct RobotBodySpec {
+  Eigen::Vector3d half_extents_m{0.5, 0.5, 0.5};  // the thesis robot is a cube
+  double mass_kg{10.0};
+};
+
+struct SteppingSpec {
+  double dt_s{1.0 / 60.0};
+  double control_rate_hz{60.0};  // commands per simulated second (realtime mode paces on it)
+  double max_time_s{120.0};
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  uint64_t seed{1};
+  ArenaSpec arena;
+  std::vector<BoxSpec> boxes;
+  std::vector<MovingObstacleSpec> moving;
+  std::vector<RobotSpec> robots;
+  SensorSpec sensors;
+  RobotBodySpec robot_body;
+  SteppingSpec stepping;
+  double goal_radius_m{1.0};
+};
+
+}  // namespace fleet::sim

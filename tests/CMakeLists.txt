@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# fleet_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, its
+# cases registered with ctest.
+function(fleet_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLEET_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  fleet_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 30
+                       PROPERTIES ${ARG_PROPERTIES})
+endfunction()
+
+add_subdirectory(agent)
+add_subdirectory(scenario)
+add_subdirectory(world)
+add_subdirectory(render)
+add_subdirectory(integration)
