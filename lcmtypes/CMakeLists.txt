@@ -34,7 +34,8 @@ add_custom_target(fleet_lcmtypes_gen DEPENDS ${cpp_headers} ${py_modules})
 
 add_library(fleet_lcmtypes INTERFACE)
 add_dependencies(fleet_lcmtypes fleet_lcmtypes_gen)
-target_include_directories(fleet_lcmtypes INTERFACE ${cpp_dir})
+# SYSTEM: lcm-gen output is not ours to keep -Wpedantic clean.
+target_include_directories(fleet_lcmtypes SYSTEM INTERFACE ${cpp_dir})
 target_link_libraries(fleet_lcmtypes INTERFACE PkgConfig::LCM)
 set(FLEET_LCMTYPES_PYTHON_DIR ${py_dir} CACHE INTERNAL "generated Python message types")
 

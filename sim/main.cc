@@ -1,1 +1,143 @@
-int main() { return 0; }
+// fleet-sim: the world process. Parses flags, loads the scenario, hands both
+// to run_world_process (sim/runner/world_process.h), which does the rest.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "lcmtypes/transport/cli_flags.h"
+#include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/stop_flag.h"
+#include "sim/runner/world_process.h"
+#include "sim/scenario/scenario_parser.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: fleet-sim --scenario FILE [flags]
+       fleet-sim --scenario FILE [--agents N] [--seed S] --check
+       fleet-sim --list-scenarios DIR
+
+The Fleet world process: an ODE world that publishes one FLEET_SENSORS_<id>
+message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
+
+  --scenario FILE        scenario file (YAML, see docs/scenarios.md)
+  --agents N             robot count (default: the scenario's); extra robots are
+                         placed by the scenario's documented rule
+  --seed S               scenario seed override (random boxes, walks, noise)
+  --mode M               lockstep (default, deterministic) or realtime
+  --max-time SEC         simulated time limit (default: the scenario's)
+  --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
+  --run-id ID            run id every message carries (default: random)
+  --controller NAME      controller the agents are told to run unless the
+                         scenario names one per robot (default fleet)
+  --summary FILE         write summary.json there at the end
+  --hello-timeout SEC    wait this long for every agent's hello (default 30)
+  --retry-ms MS          lockstep: re-send sensors to a late agent (default 20)
+  --deadline-ms MS       lockstep: then brake the robot for the tick (default 250)
+  --lost-timeout SEC     an agent silent this long is lost (default 2)
+  --command-timeout SEC  realtime: an older command brakes the robot (default 0.25)
+  --status-interval SEC  status line period on stdout (default 0.5)
+  --check                validate the scenario, print robots=N, start nothing
+  --list-scenarios DIR   print name<TAB>description of every scenario in DIR
+  --help                 this text
+
+Exit codes: 0 run completed (all_reached or timeout), 1 aborted, 2 bad input.
+)";
+
+int list_scenarios(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  int status = 0;
+  for (const fs::path& file : files) {
+    try {
+      const fleet::sim::Scenario scenario = fleet::sim::load_scenario_file(file.string(), std::nullopt);
+      std::printf("%s\t%s\n", file.stem().c_str(), scenario.description.c_str());
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "fleet-sim: %s\n", error.what());
+      status = fleet::sim::kExitBadInput;
+    }
+  }
+  return status;
+}
+
+int do_main(int argc, char** argv) {
+  fleet::transport::CliFlags flags(
+      {"scenario", "agents", "seed", "mode", "max-time", "lcm-url", "run-id", "controller", "summary",
+       "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "command-timeout", "status-interval",
+       "list-scenarios"},
+      {"check", "help"});
+  flags.parse(argc, argv);
+  if (flags.has("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (const auto dir = flags.get("list-scenarios")) return list_scenarios(*dir);
+  const auto path = flags.get("scenario");
+  if (!path) throw fleet::transport::FlagError("--scenario FILE is required (see --help)");
+
+  std::optional<uint64_t> seed;
+  if (const auto s = flags.get_int("seed")) {
+    if (*s < 0) throw fleet::transport::FlagError("--seed must be >= 0");
+    seed = static_cast<uint64_t>(*s);
+  }
+  fleet::sim::Scenario scenario = fleet::sim::load_scenario_file(*path, seed);
+  if (const auto n = flags.get_int("agents")) {
+    if (*n < 1) throw fleet::transport::FlagError("--agents must be >= 1");
+    fleet::sim::resize_fleet(scenario, static_cast<int>(*n));
+  }
+  if (const auto t = flags.get_double("max-time")) {
+    if (*t <= 0.0) throw fleet::transport::FlagError("--max-time must be > 0");
+    scenario.stepping.max_time_s = *t;
+  }
+  if (flags.has("check")) {
+    std::printf("robots=%zu\n", scenario.robots.size());
+    return 0;
+  }
+
+  fleet::sim::ProcessOptions options;
+  options.lcm_url = flags.get_or("lcm-url", fleet::transport::kDefaultLcmUrl);
+  options.run_id = flags.get_or("run-id", "");
+  options.controller = flags.get_or("controller", options.controller);
+  options.summary_path = flags.get_or("summary", "");
+  const std::string mode = flags.get_or("mode", "lockstep");
+  if (mode != "lockstep" && mode != "realtime") {
+    throw fleet::transport::FlagError("--mode must be lockstep or realtime, got '" + mode + "'");
+  }
+  options.lockstep = mode == "lockstep";
+  const auto positive = [&flags](const char* name, double& target) {
+    if (const auto v = flags.get_double(name)) {
+      if (*v <= 0.0) throw fleet::transport::FlagError(std::string("--") + name + " must be > 0");
+      target = *v;
+    }
+  };
+  positive("hello-timeout", options.hello_timeout_s);
+  positive("retry-ms", options.retry_ms);
+  positive("deadline-ms", options.deadline_ms);
+  positive("lost-timeout", options.lost_timeout_s);
+  positive("command-timeout", options.command_timeout_s);
+  positive("status-interval", options.status_interval_s);
+
+  fleet::transport::install_stop_handlers();
+  return fleet::sim::run_world_process(scenario, options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return do_main(argc, argv);
+  } catch (const fleet::transport::FlagError& error) {
+    std::fprintf(stderr, "fleet-sim: %s\n", error.what());
+    return fleet::sim::kExitBadInput;
+  } catch (const fleet::sim::ScenarioError& error) {
+    std::fprintf(stderr, "fleet-sim: %s\n", error.what());
+    return fleet::sim::kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "fleet-sim: %s\n", error.what());
+    return fleet::sim::kExitAborted;
+  }
+}

@@ -1,1 +1,12 @@
-# placeholder
+# The ODE world and the pure pieces it is made of.
+add_library(fleet_world STATIC
+  contact_tracker.cc
+  moving_path.cc
+  planar_geometry.cc
+  robot_metrics.cc
+  sensor_noise.cc
+  world.cc
+)
+target_include_directories(fleet_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fleet_world PUBLIC PkgConfig::EIGEN PkgConfig::ODE)
+fleet_warnings(fleet_world)

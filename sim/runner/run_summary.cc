@@ -1,0 +1,65 @@
+#include "sim/runner/run_summary.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace fleet::sim {
+namespace {
+
+// JSON has no infinity: a robot that never came near anything reports null.
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+double round_to(double value, double step) { return std::round(value / step) * step; }
+
+}  // namespace
+
+std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& robots) {
+  nlohmann::json rejected = nlohmann::json::object();
+  for (int i = 1; i < static_cast<int>(Rejection::kCount); ++i) {
+    rejected[rejection_name(static_cast<Rejection>(i))] = run.rejected.by_reason[static_cast<size_t>(i)];
+  }
+  rejected["clamped"] = run.rejected.clamped;
+
+  nlohmann::json robot_list = nlohmann::json::array();
+  for (size_t i = 0; i < robots.size(); ++i) {
+    const RobotMetrics& m = robots[i];
+    robot_list.push_back({
+        {"id", static_cast<int>(i)},
+        {"status", status_name(m.status())},
+        {"reached_goal", m.reached()},
+        {"time_to_goal_s", m.reached() ? nlohmann::json(round_to(m.time_to_goal_s(), 1e-4)) : nlohmann::json(nullptr)},
+        {"path_length_m", round_to(m.path_length_m(), 1e-4)},
+        {"straight_line_m", round_to(m.straight_line_m(), 1e-4)},
+        {"min_clearance_m", finite_or_null(round_to(m.min_clearance_m(), 1e-4))},
+        {"collisions",
+         {{"static", m.collisions(BodyKind::kStatic)},
+          {"moving", m.collisions(BodyKind::kMoving)},
+          {"robot", m.collisions(BodyKind::kRobot)}}},
+        {"missed_deadlines", m.missed_deadlines()},
+    });
+  }
+
+  const double rtf = run.wall_time_s > 0.0 ? run.sim_time_s / run.wall_time_s : 0.0;
+  nlohmann::json summary = {
+      {"scenario", run.scenario},
+      {"seed", run.seed},
+      {"mode", run.mode},
+      {"run_id", run.run_id},
+      {"controller", run.controller},
+      {"ticks", run.ticks},
+      {"sim_time_s", round_to(run.sim_time_s, 1e-4)},
+      {"wall_time_s", round_to(run.wall_time_s, 1e-4)},
+      {"real_time_factor", round_to(rtf, 1e-2)},
+      {"outcome", run.outcome},
+      {"overruns", run.overruns},
+      {"rejected_messages", rejected},
+      {"robots", robot_list},
+  };
+  if (!run.abort_reason.empty()) summary["abort_reason"] = run.abort_reason;
+  return summary.dump(2) + "\n";
+}
+
+}  // namespace fleet::sim

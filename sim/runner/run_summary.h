@@ -1,0 +1,30 @@
+// summary.json of DESIGN.md, built from plain values (the caller writes the file).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/runner/command_check.h"
+#include "sim/world/robot_metrics.h"
+
+namespace fleet::sim {
+
+struct RunFacts {
+  std::string scenario;
+  uint64_t seed{};
+  std::string mode;
+  std::string run_id;
+  std::string controller;
+  int64_t ticks{};
+  double sim_time_s{};
+  double wall_time_s{};
+  std::string outcome;       // all_reached | timeout | aborted
+  std::string abort_reason;  // empty unless aborted
+  int64_t overruns{};
+  RejectionCounts rejected;
+};
+
+// Pretty-printed JSON text of the summary.
+std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& robots);
+
+}  // namespace fleet::sim

@@ -1,0 +1,592 @@
+#include "sim/runner/world_process.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <fleet/fleet_event_t.hpp>
+#include <fleet/hello_t.hpp>
+#include <fleet/robot_command_t.hpp>
+#include <fleet/robot_sensors_t.hpp>
+#include <fleet/run_control_t.hpp>
+#include <fleet/world_state_t.hpp>
+
+#include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/stop_flag.h"
+#include "lcmtypes/transport/wall_clock.h"
+#include "sim/runner/command_check.h"
+#include "sim/runner/run_summary.h"
+#include "sim/world/robot_metrics.h"
+#include "sim/world/sensor_noise.h"
+#include "sim/world/world.h"
+
+namespace fleet::sim {
+namespace {
+
+constexpr double kAnnounceIntervalS = 0.2;
+constexpr double kHeartbeatIntervalS = 0.5;
+
+std::string random_run_id() {
+  std::random_device device;
+  std::mt19937_64 random((static_cast<uint64_t>(device()) << 32) ^ device() ^ getpid());
+  static const char* kHex = "0123456789abcdef";
+  std::string id(12, '0');
+  for (char& c : id) c = kHex[random() % 16];
+  return id;
+}
+
+int64_t sim_utime(double sim_time_s) { return static_cast<int64_t>(std::llround(sim_time_s * 1e6)); }
+
+int8_t behavior_or_stop(int8_t behavior) {
+  return behavior >= 0 && behavior <= fleet::robot_command_t::BEHAVIOR_STOP ? behavior
+                                                                             : fleet::robot_command_t::BEHAVIOR_STOP;
+}
+
+int channel_robot_id(const std::string& channel) {
+  const std::string prefix = "FLEET_COMMAND_";
+  try {
+    return std::stoi(channel.substr(prefix.size()));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// The agent side of one robot, as the world sees it.
+struct AgentSlot {
+  bool joined{};        // welcomed at least once
+  bool lost{};
+  int32_t pid{};
+  std::string host;
+  std::string controller;
+  int64_t last_heard_us{};
+  // Lockstep: the command of the current tick, once it came.
+  bool answered{};
+  RobotInput input{brake_input()};
+  int8_t behavior{fleet::robot_command_t::BEHAVIOR_STOP};
+  int32_t active_rays_mask{};
+  // Realtime: the latest command and when it came.
+  int64_t last_command_us{};
+  int64_t last_applied_tick{-1};
+};
+
+class WorldProcess {
+ public:
+  WorldProcess(const Scenario& scenario, const ProcessOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        run_id_(options.run_id.empty() ? random_run_id() : options.run_id),
+        world_(scenario),
+        lcm_(transport::open_lcm(options.lcm_url)) {
+    const int n = world_.robot_count();
+    agents_.resize(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const RobotSpec& robot = scenario.robots[static_cast<size_t>(i)];
+      metrics_.emplace_back(robot.start_m, robot.goal_m, StuckRule{});
+      noise_.emplace_back(scenario.sensors.noise_sigma_m, scenario.sensors.dropout_prob,
+                          scenario.seed * 7919ULL + static_cast<uint64_t>(i) + 1);
+    }
+    rays_.resize(static_cast<size_t>(n));
+    lcm_->subscribe(transport::kHelloChannel, &WorldProcess::on_hello, this);
+    lcm_->subscribe("FLEET_COMMAND_[0-9]+", &WorldProcess::on_command, this);
+    started_us_ = transport::monotonic_us();
+  }
+
+  int run() {
+    std::printf("fleet-sim: run %s, scenario %s, %d robots, %s, lcm %s\n", run_id_.c_str(),
+                scenario_.name.c_str(), world_.robot_count(), options_.lockstep ? "lockstep" : "realtime",
+                options_.lcm_url.c_str());
+    std::fflush(stdout);
+    if (!wait_for_agents()) return finish("aborted");
+    publish_control(fleet::run_control_t::START, -1, 0, "");
+    wall_start_us_ = transport::monotonic_us();
+    const int64_t max_ticks = static_cast<int64_t>(std::ceil(scenario_.stepping.max_time_s / world_.dt_s() - 1e-9));
+    for (tick_ = 0; tick_ < max_ticks; ++tick_) {
+      if (transport::stop_requested()) {
+        abort_reason_ = "stopped by a signal";
+        return finish("aborted");
+      }
+      if (options_.lockstep) {
+        lockstep_exchange();
+      } else {
+        realtime_exchange();
+      }
+      advance();
+      maybe_print_status(false);
+      if (all_reached()) return finish("all_reached");
+      if (none_driven()) {
+        abort_reason_ = "every robot that has not reached its goal lost its agent";
+        return finish("aborted");
+      }
+    }
+    return finish("timeout");
+  }
+
+ private:
+  // ---- the agents' hello / welcome handshake -------------------------------------------------
+  bool wait_for_agents() {
+    const int64_t deadline_us = transport::monotonic_us() + static_cast<int64_t>(options_.hello_timeout_s * 1e6);
+    int64_t next_announce_us = 0;
+    while (!std::all_of(agents_.begin(), agents_.end(), [](const AgentSlot& a) { return a.joined; })) {
+      const int64_t now = transport::monotonic_us();
+      if (transport::stop_requested()) {
+        abort_reason_ = "stopped by a signal while waiting for agents";
+        return false;
+      }
+      if (now > deadline_us) {
+        std::ostringstream missing;
+        for (size_t i = 0; i < agents_.size(); ++i) {
+          if (!agents_[i].joined) missing << (missing.tellp() > 0 ? ", " : "") << i;
+        }
+        abort_reason_ = "timed out after " + std::to_string(static_cast<int>(options_.hello_timeout_s)) +
+                        " s waiting for agents: robots " + missing.str() + " never said hello";
+        std::fprintf(stderr, "fleet-sim: %s\n", abort_reason_.c_str());
+        return false;
+      }
+      if (now >= next_announce_us) {
+        publish_control(fleet::run_control_t::ANNOUNCE, -1, 0, "");
+        next_announce_us = now + static_cast<int64_t>(kAnnounceIntervalS * 1e6);
+      }
+      lcm_->handleTimeout(20);
+    }
+    return true;
+  }
+
+  void on_hello(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    fleet::hello_t hello;
+    if (hello.decode(buffer->data, 0, buffer->data_size) < 0) {
+      rejected_.add(Rejection::kUndecodable);
+      return;
+    }
+    if (hello.run_id != run_id_) {
+      rejected_.add(Rejection::kForeignRun);
+      return;
+    }
+    const int id = hello.robot_id;
+    if (id < 0 || id >= world_.robot_count()) {
+      rejected_.add(Rejection::kUnknownRobot);
+      publish_control(fleet::run_control_t::REFUSE, id, hello.pid,
+                      "no robot " + std::to_string(id) + " in this run (robots 0.." +
+                          std::to_string(world_.robot_count() - 1) + ")");
+      return;
+    }
+    AgentSlot& agent = agents_[static_cast<size_t>(id)];
+    const int64_t now = transport::monotonic_us();
+    const bool same_agent = agent.joined && agent.pid == hello.pid && agent.host == hello.host;
+    if (agent.joined && !agent.lost && !same_agent) {
+      publish_control(fleet::run_control_t::REFUSE, id, hello.pid,
+                      "robot " + std::to_string(id) + " is already driven by pid " + std::to_string(agent.pid) +
+                          " on " + agent.host);
+      publish_event(fleet::fleet_event_t::AGENT_REFUSED, id, 0, -1,
+                    "second agent pid " + std::to_string(hello.pid) + " refused");
+      return;
+    }
+    if (!same_agent || agent.lost) {
+      const bool rejoin = agent.joined;
+      agent.joined = true;
+      agent.lost = false;
+      agent.pid = hello.pid;
+      agent.host = hello.host;
+      agent.controller = hello.controller;
+      metrics_[static_cast<size_t>(id)].set_lost(false);
+      publish_event(fleet::fleet_event_t::AGENT_JOINED, id, 0, -1,
+                    std::string(rejoin ? "rejoined" : "joined") + ": pid " + std::to_string(hello.pid) + " on " +
+                        hello.host + ", controller " + hello.controller);
+    }
+    agent.last_heard_us = now;
+    publish_control(fleet::run_control_t::WELCOME, id, hello.pid, "");
+  }
+
+  // ---- commands ----------------------------------------------------------------------------
+  void on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    fleet::robot_command_t command;
+    if (command.decode(buffer->data, 0, buffer->data_size) < 0) {
+      rejected_.add(Rejection::kUndecodable);
+      return;
+    }
+    const CommandFields fields{command.run_id,        command.tick,         command.robot_id,
+                               command.forward_force_n, command.turn_force_n, command.linear_damping};
+    const int channel_id = channel_robot_id(channel);
+    const int64_t last_applied =
+        channel_id >= 0 && channel_id < world_.robot_count() ? agents_[static_cast<size_t>(channel_id)].last_applied_tick : -1;
+    const CommandVerdict verdict = check_command(fields, run_id_, world_.robot_count(), channel_id, tick_,
+                                                 last_applied, options_.lockstep, limits_);
+    if (verdict.rejection != Rejection::kNone) {
+      rejected_.add(verdict.rejection);
+      return;
+    }
+    AgentSlot& agent = agents_[static_cast<size_t>(command.robot_id)];
+    if (!agent.joined || agent.lost) return;  // must say hello (again) first
+    if (options_.lockstep && agent.answered) return;  // the answer to a re-sent tick: already have it
+    if (verdict.clamped) ++rejected_.clamped;
+    agent.answered = true;
+    agent.input = verdict.input;
+    agent.behavior = behavior_or_stop(command.behavior);
+    agent.active_rays_mask = command.active_rays_mask;
+    agent.last_heard_us = transport::monotonic_us();
+    agent.last_command_us = agent.last_heard_us;
+    agent.last_applied_tick = command.tick;
+  }
+
+  bool needs_command(int id) const {
+    const AgentSlot& agent = agents_[static_cast<size_t>(id)];
+    return agent.joined && !agent.lost && !metrics_[static_cast<size_t>(id)].reached();
+  }
+
+  void lockstep_exchange() {
+    std::vector<int> waiting;
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      agents_[static_cast<size_t>(id)].answered = false;
+      if (needs_command(id)) {
+        publish_sensors(id);
+        waiting.push_back(id);
+      }
+    }
+    const int64_t start_us = transport::monotonic_us();
+    const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
+    const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
+    int64_t next_retry_us = start_us + retry_us;
+    int64_t next_heartbeat_us = start_us + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
+    while (true) {
+      waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
+                                   [this](int id) { return agents_[static_cast<size_t>(id)].answered; }),
+                    waiting.end());
+      if (waiting.empty()) break;
+      const int64_t now = transport::monotonic_us();
+      if (now >= deadline_us || transport::stop_requested()) {
+        for (int id : waiting) miss_deadline(id, now);
+        break;
+      }
+      if (now >= next_retry_us) {
+        for (int id : waiting) publish_sensors(id);
+        next_retry_us = now + retry_us;
+      }
+      if (now >= next_heartbeat_us) {
+        publish_control(fleet::run_control_t::HEARTBEAT, -1, 0, "");
+        next_heartbeat_us = now + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
+      }
+      const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
+      lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)));
+    }
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      AgentSlot& agent = agents_[static_cast<size_t>(id)];
+      world_.set_robot_input(id, needs_command(id) && agent.answered ? agent.input : brake_input());
+    }
+  }
+
+  void miss_deadline(int id, int64_t now_us) {
+    AgentSlot& agent = agents_[static_cast<size_t>(id)];
+    metrics_[static_cast<size_t>(id)].on_missed_deadline();
+    agent.behavior = fleet::robot_command_t::BEHAVIOR_STOP;
+    publish_event(fleet::fleet_event_t::MISSED_DEADLINE, id, 0, -1,
+                  "no command for tick " + std::to_string(tick_) + " within " +
+                      std::to_string(static_cast<int>(options_.deadline_ms)) + " ms");
+    if (now_us - agent.last_heard_us > static_cast<int64_t>(options_.lost_timeout_s * 1e6)) declare_lost(id);
+  }
+
+  void declare_lost(int id) {
+    AgentSlot& agent = agents_[static_cast<size_t>(id)];
+    agent.lost = true;
+    metrics_[static_cast<size_t>(id)].set_lost(true);
+    publish_event(fleet::fleet_event_t::AGENT_LOST, id, 0, -1,
+                  "agent pid " + std::to_string(agent.pid) + " silent for more than " +
+                      std::to_string(options_.lost_timeout_s) + " s; robot stopped");
+    std::fprintf(stderr, "fleet-sim: robot %d lost its agent (pid %d)\n", id, agent.pid);
+  }
+
+  void realtime_exchange() {
+    const int64_t period_us = static_cast<int64_t>(1e6 / scenario_.stepping.control_rate_hz);
+    if (next_period_us_ == 0) next_period_us_ = transport::monotonic_us();
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      if (needs_command(id)) publish_sensors(id);
+    }
+    next_period_us_ += period_us;
+    while (true) {
+      const int64_t now = transport::monotonic_us();
+      if (now >= next_period_us_) break;
+      lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, (next_period_us_ - now) / 1000)));
+    }
+    const int64_t now = transport::monotonic_us();
+    if (now - next_period_us_ > period_us) {
+      ++overruns_;
+      next_period_us_ = now;  // do not try to catch up
+    }
+    const int64_t timeout_us = static_cast<int64_t>(options_.command_timeout_s * 1e6);
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      AgentSlot& agent = agents_[static_cast<size_t>(id)];
+      const bool fresh = agent.last_command_us > 0 && now - agent.last_command_us <= timeout_us;
+      if (needs_command(id) && !fresh && agent.last_command_us > 0) agent.behavior = fleet::robot_command_t::BEHAVIOR_STOP;
+      world_.set_robot_input(id, needs_command(id) && fresh ? agent.input : brake_input());
+      if (needs_command(id) && now - agent.last_heard_us > static_cast<int64_t>(options_.lost_timeout_s * 1e6)) {
+        declare_lost(id);
+      }
+    }
+  }
+
+  // ---- stepping and accounting ---------------------------------------------------------------
+  void advance() {
+    const int substeps =
+        std::max(1, static_cast<int>(std::lround(1.0 / (scenario_.stepping.control_rate_hz * world_.dt_s()))));
+    for (int s = 0; s < substeps; ++s) {
+      world_.step();
+      for (const Collision& c : world_.collisions()) {
+        metrics_[static_cast<size_t>(c.robot_id)].on_collision(c.other.kind);
+        publish_event(fleet::fleet_event_t::COLLISION, c.robot_id, static_cast<int8_t>(c.other.kind), c.other.id,
+                      "collision");
+      }
+    }
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      RobotMetrics& m = metrics_[static_cast<size_t>(id)];
+      const RobotPose pose = world_.robot_pose(id);
+      if (m.on_moved(pose.position_m, world_.sim_time_s())) {
+        publish_event(fleet::fleet_event_t::ROBOT_STUCK, id, 0, -1, "no progress toward the goal");
+      }
+      m.on_clearance(world_.clearance_m(id));
+      const RobotSpec& spec = scenario_.robots[static_cast<size_t>(id)];
+      if (!m.reached() && (pose.position_m - spec.goal_m).norm() <= scenario_.goal_radius_m) {
+        m.on_reached(world_.sim_time_s());
+        publish_event(fleet::fleet_event_t::GOAL_REACHED, id, 0, -1, "goal reached");
+      }
+    }
+    publish_world();
+  }
+
+  bool all_reached() const {
+    return std::all_of(metrics_.begin(), metrics_.end(), [](const RobotMetrics& m) { return m.reached(); });
+  }
+
+  bool none_driven() const {
+    for (int id = 0; id < world_.robot_count(); ++id) {
+      if (!metrics_[static_cast<size_t>(id)].reached() && !agents_[static_cast<size_t>(id)].lost) return false;
+    }
+    return true;
+  }
+
+  int finish(const std::string& outcome) {
+    outcome_ = outcome;
+    for (int i = 0; i < 3; ++i) publish_control(fleet::run_control_t::STOP, -1, 0, outcome);
+    publish_event(fleet::fleet_event_t::RUN_END, -1, 0, -1, outcome);
+    maybe_print_status(true);
+    write_summary();
+    std::printf("fleet-sim: run %s ended: %s after %lld ticks, %.2f s simulated\n", run_id_.c_str(),
+                outcome.c_str(), static_cast<long long>(ticks_done()), world_.sim_time_s());
+    std::fflush(stdout);
+    return outcome == "aborted" ? kExitAborted : kExitCompleted;
+  }
+
+  int64_t ticks_done() const { return static_cast<int64_t>(std::llround(world_.sim_time_s() / world_.dt_s())); }
+
+  double wall_time_s() const {
+    return wall_start_us_ == 0 ? 0.0 : static_cast<double>(transport::monotonic_us() - wall_start_us_) * 1e-6;
+  }
+
+  void maybe_print_status(bool force) {
+    const int64_t now = transport::monotonic_us();
+    if (!force && now < next_status_us_) return;
+    next_status_us_ = now + static_cast<int64_t>(options_.status_interval_s * 1e6);
+    const double wall = wall_time_s();
+    const int reached =
+        static_cast<int>(std::count_if(metrics_.begin(), metrics_.end(), [](const RobotMetrics& m) { return m.reached(); }));
+    std::printf("status tick=%lld sim_time_s=%.2f rtf=%.1f reached=%d/%d\n", static_cast<long long>(ticks_done()),
+                world_.sim_time_s(), wall > 0.0 ? world_.sim_time_s() / wall : 0.0, reached, world_.robot_count());
+    std::fflush(stdout);
+  }
+
+  void write_summary() {
+    if (options_.summary_path.empty()) return;
+    RunFacts facts;
+    facts.scenario = scenario_.name;
+    facts.seed = scenario_.seed;
+    facts.mode = options_.lockstep ? "lockstep" : "realtime";
+    facts.run_id = run_id_;
+    facts.controller = options_.controller;
+    facts.ticks = ticks_done();
+    facts.sim_time_s = world_.sim_time_s();
+    facts.wall_time_s = wall_time_s();
+    facts.outcome = outcome_;
+    facts.abort_reason = abort_reason_;
+    facts.overruns = overruns_;
+    facts.rejected = rejected_;
+    const std::string tmp = options_.summary_path + ".tmp";
+    {
+      std::ofstream out(tmp);
+      out << summary_json(facts, metrics_);
+      if (!out) {
+        std::fprintf(stderr, "fleet-sim: cannot write %s\n", tmp.c_str());
+        return;
+      }
+    }
+    std::rename(tmp.c_str(), options_.summary_path.c_str());  // readers never see half a file
+  }
+
+  // ---- publishing ------------------------------------------------------------------------------
+  void publish_sensors(int id) {
+    const RobotPose pose = world_.robot_pose(id);
+    std::vector<RayHit>& hits = rays_[static_cast<size_t>(id)];
+    // Sensing happens once per tick; a re-send repeats the same reading.
+    if (sensed_tick_.size() != agents_.size()) sensed_tick_.assign(agents_.size(), -1);
+    if (sensed_tick_[static_cast<size_t>(id)] != tick_) {
+      world_.cast_rays(id, hits);
+      sensed_tick_[static_cast<size_t>(id)] = tick_;
+      SensorNoise& noise = noise_[static_cast<size_t>(id)];
+      const auto& layout = scenario_.sensors.rays;
+      for (size_t i = 0; i < hits.size(); ++i) {
+        const NoisyRange reading = noise.apply(hits[i].range_m, hits[i].hit, layout[i].max_range_m);
+        hits[i].range_m = reading.range_m;
+        if (!reading.hit) hits[i].hit = false;
+      }
+    }
+    const double c = std::cos(pose.yaw_rad);
+    const double s = std::sin(pose.yaw_rad);
+    fleet::robot_sensors_t msg;
+    msg.utime = sim_utime(world_.sim_time_s());
+    msg.run_id = run_id_;
+    msg.tick = tick_;
+    msg.sim_time_s = world_.sim_time_s();
+    msg.robot_id = id;
+    msg.x_m = pose.position_m.x();
+    msg.y_m = pose.position_m.y();
+    msg.z_m = pose.z_m;
+    msg.yaw_rad = pose.yaw_rad;
+    msg.vx_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
+    msg.vy_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
+    msg.yaw_rate_radps = pose.yaw_rate_radps;
+    const RobotSpec& spec = scenario_.robots[static_cast<size_t>(id)];
+    msg.goal_x_m = spec.goal_m.x();
+    msg.goal_y_m = spec.goal_m.y();
+    fill_rays(hits, msg.rays);
+    msg.num_rays = static_cast<int32_t>(msg.rays.size());
+    lcm_->publish(transport::sensors_channel(id), &msg);
+  }
+
+  void fill_rays(const std::vector<RayHit>& hits, std::vector<fleet::ray_reading_t>& out) const {
+    const auto& layout = scenario_.sensors.rays;
+    out.resize(hits.size());
+    for (size_t i = 0; i < hits.size(); ++i) {
+      out[i].angle_rad = static_cast<float>(layout[i].angle_rad);
+      out[i].max_range_m = static_cast<float>(layout[i].max_range_m);
+      out[i].range_m = static_cast<float>(hits[i].range_m);
+      out[i].hit_kind = hits[i].hit ? static_cast<int8_t>(hits[i].what.kind) : fleet::ray_reading_t::HIT_NONE;
+    }
+  }
+
+  void publish_world() {
+    world_.snapshot(bodies_);
+    fleet::world_state_t& msg = world_msg_;
+    msg.utime = sim_utime(world_.sim_time_s());
+    msg.run_id = run_id_;
+    msg.tick = tick_;
+    msg.sim_time_s = world_.sim_time_s();
+    msg.scenario = scenario_.name;
+    msg.arena_x_m = static_cast<float>(scenario_.arena.size_x_m);
+    msg.arena_y_m = static_cast<float>(scenario_.arena.size_y_m);
+    msg.bodies.resize(bodies_.size());
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+      const BodySnapshot& b = bodies_[i];
+      fleet::body_t& out = msg.bodies[i];
+      out.id = b.tag.id;
+      out.kind = static_cast<int8_t>(b.tag.kind);
+      out.x_m = static_cast<float>(b.center_m.x());
+      out.y_m = static_cast<float>(b.center_m.y());
+      out.z_m = static_cast<float>(b.center_m.z());
+      out.yaw_rad = static_cast<float>(b.yaw_rad);
+      out.half_x_m = static_cast<float>(b.half_extents_m.x());
+      out.half_y_m = static_cast<float>(b.half_extents_m.y());
+      out.half_z_m = static_cast<float>(b.half_extents_m.z());
+    }
+    msg.num_bodies = static_cast<int32_t>(msg.bodies.size());
+    msg.robots.resize(agents_.size());
+    for (size_t i = 0; i < agents_.size(); ++i) {
+      const AgentSlot& agent = agents_[i];
+      fleet::robot_state_t& out = msg.robots[i];
+      const RobotPose pose = world_.robot_pose(static_cast<int>(i));
+      out.robot_id = static_cast<int32_t>(i);
+      out.status = static_cast<int8_t>(metrics_[i].status());
+      out.behavior = metrics_[i].reached() ? fleet::robot_command_t::BEHAVIOR_STOP : agent.behavior;
+      out.goal_x_m = static_cast<float>(scenario_.robots[i].goal_m.x());
+      out.goal_y_m = static_cast<float>(scenario_.robots[i].goal_m.y());
+      out.speed_mps = static_cast<float>(std::cos(pose.yaw_rad) * pose.velocity_mps.x() +
+                                         std::sin(pose.yaw_rad) * pose.velocity_mps.y());
+      out.active_rays_mask = agent.active_rays_mask;
+      fill_rays(rays_[i], out.rays);
+      out.num_rays = static_cast<int32_t>(out.rays.size());
+    }
+    msg.num_robots = static_cast<int32_t>(msg.robots.size());
+    lcm_->publish(transport::kWorldChannel, &msg);
+  }
+
+  void publish_event(int8_t kind, int robot_id, int8_t other_kind, int other_id, const std::string& text) {
+    fleet::fleet_event_t msg;
+    msg.utime = sim_utime(world_.sim_time_s());
+    msg.run_id = run_id_;
+    msg.tick = tick_;
+    msg.sim_time_s = world_.sim_time_s();
+    msg.kind = kind;
+    msg.robot_id = robot_id;
+    msg.other_kind = other_kind;
+    msg.other_id = other_id;
+    msg.text = text;
+    lcm_->publish(transport::kEventsChannel, &msg);
+  }
+
+  void publish_control(int8_t kind, int robot_id, int32_t pid, const std::string& reason) {
+    fleet::run_control_t msg;
+    msg.utime = sim_utime(world_.sim_time_s());
+    msg.run_id = run_id_;
+    msg.tick = tick_;
+    msg.kind = kind;
+    msg.num_robots = world_.robot_count();
+    msg.robot_id = robot_id;
+    msg.pid = pid;
+    msg.reason = reason;
+    msg.num_params = 0;
+    if (kind == fleet::run_control_t::WELCOME && robot_id >= 0 && robot_id < world_.robot_count()) {
+      const RobotSpec& spec = scenario_.robots[static_cast<size_t>(robot_id)];
+      msg.controller = spec.controller.empty() ? options_.controller : spec.controller;
+      for (const auto& [name, value] : spec.controller_params) {
+        msg.param_names.push_back(name);
+        msg.param_values.push_back(value);
+      }
+      msg.num_params = static_cast<int32_t>(msg.param_names.size());
+    }
+    lcm_->publish(transport::kControlChannel, &msg);
+  }
+
+  const Scenario& scenario_;
+  ProcessOptions options_;
+  std::string run_id_;
+  World world_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::vector<AgentSlot> agents_;
+  std::vector<RobotMetrics> metrics_;
+  std::vector<SensorNoise> noise_;
+  std::vector<std::vector<RayHit>> rays_;
+  std::vector<int64_t> sensed_tick_;
+  std::vector<BodySnapshot> bodies_;
+  fleet::world_state_t world_msg_;
+  CommandLimits limits_;
+  RejectionCounts rejected_;
+  int64_t tick_{0};
+  int64_t started_us_{0};
+  int64_t wall_start_us_{0};
+  int64_t next_status_us_{0};
+  int64_t next_period_us_{0};
+  int64_t overruns_{0};
+  std::string outcome_;
+  std::string abort_reason_;
+};
+
+}  // namespace
+
+int run_world_process(const Scenario& scenario, const ProcessOptions& options) {
+  WorldProcess process(scenario, options);
+  return process.run();
+}
+
+}  // namespace fleet::sim

@@ -1,0 +1,63 @@
+#include "sim/world/moving_path.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fleet::sim {
+
+MovingPath::MovingPath(const MovingObstacleSpec& spec, uint64_t seed)
+    : pattern_(spec.pattern),
+      waypoints_m_(spec.waypoints_m),
+      region_min_m_(spec.region_min_m),
+      region_max_m_(spec.region_max_m),
+      speed_mps_(spec.speed_mps),
+      random_(seed) {
+  if (pattern_ == MovingPattern::kRandomWalk) {
+    position_m_ = waypoints_m_.empty() ? 0.5 * (region_min_m_ + region_max_m_) : waypoints_m_.front();
+    target_m_ = next_target();
+  } else {
+    if (waypoints_m_.size() < 2) throw std::invalid_argument("a moving path needs at least two waypoints");
+    position_m_ = waypoints_m_[0];
+    target_m_ = waypoints_m_[1];
+  }
+  const Eigen::Vector2d to_target = target_m_ - position_m_;
+  heading_rad_ = std::atan2(to_target.y(), to_target.x());
+}
+
+Eigen::Vector2d MovingPath::next_target() {
+  if (pattern_ == MovingPattern::kRandomWalk) {
+    std::uniform_real_distribution<double> ux(region_min_m_.x(), region_max_m_.x());
+    std::uniform_real_distribution<double> uy(region_min_m_.y(), region_max_m_.y());
+    const double x = ux(random_);
+    return {x, uy(random_)};
+  }
+  const size_t n = waypoints_m_.size();
+  if (pattern_ == MovingPattern::kLoop) {
+    target_index_ = (target_index_ + 1) % n;
+  } else {
+    if (target_index_ + direction_ >= n || (direction_ < 0 && target_index_ == 0)) direction_ = -direction_;
+    target_index_ = static_cast<size_t>(static_cast<long>(target_index_) + direction_);
+  }
+  return waypoints_m_[target_index_];
+}
+
+void MovingPath::advance(double dt_s) {
+  const Eigen::Vector2d start = position_m_;
+  double budget_m = speed_mps_ * dt_s;
+  // A step can pass several waypoints when they are close together.
+  for (int guard = 0; budget_m > 0.0 && guard < 64; ++guard) {
+    const Eigen::Vector2d to_target = target_m_ - position_m_;
+    const double distance_m = to_target.norm();
+    if (distance_m > budget_m) {
+      position_m_ += to_target * (budget_m / distance_m);
+      heading_rad_ = std::atan2(to_target.y(), to_target.x());
+      break;
+    }
+    position_m_ = target_m_;
+    budget_m -= distance_m;
+    target_m_ = next_target();
+  }
+  velocity_mps_ = dt_s > 0.0 ? Eigen::Vector2d((position_m_ - start) / dt_s) : Eigen::Vector2d::Zero();
+}
+
+}  // namespace fleet::sim

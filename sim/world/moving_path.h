@@ -1,0 +1,45 @@
+// Where a moving obstacle is: back-and-forth between two points, a loop over
+// waypoints, or a seeded random walk inside a region, at a constant speed.
+// Advanced once per physics step, so the motion is identical run to run.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/scenario/scenario.h"
+
+namespace fleet::sim {
+
+class MovingPath {
+ public:
+  // `seed` feeds the random walk only.
+  MovingPath(const MovingObstacleSpec& spec, uint64_t seed);
+
+  const Eigen::Vector2d& position_m() const { return position_m_; }
+  // Velocity of the last advance (what the kinematic body is given).
+  const Eigen::Vector2d& velocity_mps() const { return velocity_mps_; }
+  double heading_rad() const { return heading_rad_; }
+
+  void advance(double dt_s);
+
+ private:
+  Eigen::Vector2d next_target();
+
+  MovingPattern pattern_;
+  std::vector<Eigen::Vector2d> waypoints_m_;
+  Eigen::Vector2d region_min_m_;
+  Eigen::Vector2d region_max_m_;
+  double speed_mps_;
+  std::mt19937_64 random_;
+  size_t target_index_{1};
+  int direction_{1};  // back-and-forth: +1 towards later waypoints
+  Eigen::Vector2d target_m_{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d position_m_{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d velocity_mps_{Eigen::Vector2d::Zero()};
+  double heading_rad_{0.0};
+};
+
+}  // namespace fleet::sim

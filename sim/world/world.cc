@@ -1,0 +1,326 @@
+#include "sim/world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <ode/ode.h>
+
+namespace fleet::sim {
+namespace {
+
+// Collision categories: who may touch whom (checked by ODE before any callback).
+constexpr unsigned long kCatGround = 1;
+constexpr unsigned long kCatStatic = 2;
+constexpr unsigned long kCatMoving = 4;
+constexpr unsigned long kCatRobot = 8;
+constexpr unsigned long kCatRay = 16;
+
+constexpr int kMaxContacts = 4;
+constexpr double kContactFriction = 0.3;
+constexpr double kBrakeDamping = 10.0;
+
+double yaw_of(dBodyID body) {
+  const dReal* q = dBodyGetQuaternion(body);  // w, x, y, z
+  return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+void set_yaw(dBodyID body, double yaw_rad) {
+  const dQuaternion q{std::cos(0.5 * yaw_rad), 0.0, 0.0, std::sin(0.5 * yaw_rad)};
+  dBodySetQuaternion(body, q);
+}
+
+struct RayQuery {
+  const BodyTag* self{};
+  dGeomID ray{};
+  RayHit* best{};
+};
+
+void ray_callback(void* data, dGeomID o1, dGeomID o2) {
+  auto* query = static_cast<RayQuery*>(data);
+  const dGeomID other = o1 == query->ray ? o2 : o1;
+  const auto* tag = static_cast<const BodyTag*>(dGeomGetData(other));
+  if (tag == nullptr || tag == query->self) return;
+  dContactGeom contact;
+  if (dCollide(query->ray, other, 1, &contact, sizeof(dContactGeom)) > 0 &&
+      contact.depth < query->best->range_m) {
+    query->best->range_m = contact.depth;
+    query->best->hit = true;
+    query->best->what = *tag;
+  }
+}
+
+}  // namespace
+
+RobotInput brake_input() { return {0.0, 0.0, kBrakeDamping}; }
+
+struct World::Ode {
+  Ode() {
+    dInitODE2(0);
+    world = dWorldCreate();
+    space = dHashSpaceCreate(nullptr);
+    dHashSpaceSetLevels(space, -1, 9);
+    contacts = dJointGroupCreate(0);
+    ray = dCreateRay(nullptr, 1.0);
+    dGeomSetCategoryBits(ray, kCatRay);
+    dGeomSetCollideBits(ray, kCatStatic | kCatMoving | kCatRobot);
+    dGeomRaySetClosestHit(ray, 1);
+  }
+  ~Ode() {
+    dGeomDestroy(ray);
+    dJointGroupDestroy(contacts);
+    dSpaceDestroy(space);  // destroys the geoms it holds
+    dWorldDestroy(world);
+    dCloseODE();
+  }
+  Ode(const Ode&) = delete;
+  Ode& operator=(const Ode&) = delete;
+
+  dWorldID world{};
+  dSpaceID space{};
+  dJointGroupID contacts{};
+  dGeomID ray{};
+};
+
+struct World::Robot {
+  dBodyID body{};
+  dGeomID geom{};
+  const BodyTag* tag{};
+  Eigen::Vector3d half_extents_m{};
+  double mass_kg{};
+  double izz{};
+  RobotInput input{brake_input()};
+};
+
+struct World::Moving {
+  dBodyID body{};
+  dGeomID geom{};
+  const BodyTag* tag{};
+  Eigen::Vector3d half_extents_m{};
+  MovingPath path;
+};
+
+World::World(const Scenario& scenario)
+    : scenario_(scenario), dt_s_(scenario.stepping.dt_s), ode_(std::make_unique<Ode>()) {
+  dWorldSetGravity(ode_->world, 0.0, 0.0, -9.81);
+  dWorldSetERP(ode_->world, 0.2);
+  dWorldSetCFM(ode_->world, 1e-5);
+  dWorldSetContactSurfaceLayer(ode_->world, 0.001);
+  dWorldSetQuickStepNumIterations(ode_->world, 20);
+
+  const ArenaSpec& arena = scenario.arena;
+  const size_t wall_count = arena.walls ? 4 : 0;
+  tags_.reserve(1 + scenario.boxes.size() + wall_count + scenario.moving.size() + scenario.robots.size());
+
+  tags_.push_back({BodyKind::kGround, 0});
+  dGeomID ground = dCreatePlane(ode_->space, 0.0, 0.0, 1.0, 0.0);
+  dGeomSetData(ground, &tags_.back());
+  dGeomSetCategoryBits(ground, kCatGround);
+  dGeomSetCollideBits(ground, 0);  // robots are held on the floor, nothing rests on it
+
+  for (const BoxSpec& box : scenario.boxes) add_static_box(box);
+  if (arena.walls) {
+    const double hx = 0.5 * arena.size_x_m;
+    const double hy = 0.5 * arena.size_y_m;
+    const double t = 0.5 * arena.wall_thickness_m;
+    const double hz = 0.5 * arena.wall_height_m;
+    add_static_box({{0.0, hy - t, hz}, {hx, t, hz}, 0.0});
+    add_static_box({{0.0, -hy + t, hz}, {hx, t, hz}, 0.0});
+    add_static_box({{hx - t, 0.0, hz}, {t, hy - 2.0 * t, hz}, 0.0});
+    add_static_box({{-hx + t, 0.0, hz}, {t, hy - 2.0 * t, hz}, 0.0});
+  }
+
+  moving_.reserve(scenario.moving.size());
+  for (size_t i = 0; i < scenario.moving.size(); ++i) {
+    const MovingObstacleSpec& spec = scenario.moving[i];
+    const uint64_t seed = spec.seed != 0 ? spec.seed : scenario.seed * 1000003ULL + i + 1;
+    Moving m{nullptr, nullptr, nullptr, spec.half_extents_m, MovingPath(spec, seed)};
+    tags_.push_back({BodyKind::kMoving, static_cast<int>(i)});
+    m.tag = &tags_.back();
+    m.body = dBodyCreate(ode_->world);
+    dBodySetKinematic(m.body);
+    const Eigen::Vector2d p = m.path.position_m();
+    dBodySetPosition(m.body, p.x(), p.y(), spec.half_extents_m.z());
+    m.geom = dCreateBox(ode_->space, 2 * spec.half_extents_m.x(), 2 * spec.half_extents_m.y(),
+                        2 * spec.half_extents_m.z());
+    dGeomSetBody(m.geom, m.body);
+    dGeomSetData(m.geom, &tags_.back());
+    dGeomSetCategoryBits(m.geom, kCatMoving);
+    dGeomSetCollideBits(m.geom, kCatRobot | kCatRay);
+    moving_.push_back(std::move(m));
+  }
+
+  const RobotBodySpec& body = scenario.robot_body;
+  robots_.reserve(scenario.robots.size());
+  for (size_t i = 0; i < scenario.robots.size(); ++i) {
+    const RobotSpec& spec = scenario.robots[i];
+    Robot r;
+    tags_.push_back({BodyKind::kRobot, static_cast<int>(i)});
+    r.tag = &tags_.back();
+    r.half_extents_m = body.half_extents_m;
+    r.mass_kg = body.mass_kg;
+    r.body = dBodyCreate(ode_->world);
+    dMass mass;
+    dMassSetBoxTotal(&mass, body.mass_kg, 2 * body.half_extents_m.x(), 2 * body.half_extents_m.y(),
+                     2 * body.half_extents_m.z());
+    dBodySetMass(r.body, &mass);
+    r.izz = mass.I[10];  // row 2, column 2 of ODE's 3x4 inertia
+    dBodySetGravityMode(r.body, 0);  // held on the floor plane, see step()
+    dBodySetAutoDisableFlag(r.body, 0);
+    dBodySetPosition(r.body, spec.start_m.x(), spec.start_m.y(), body.half_extents_m.z());
+    set_yaw(r.body, spec.start_yaw_rad);
+    r.geom = dCreateBox(ode_->space, 2 * body.half_extents_m.x(), 2 * body.half_extents_m.y(),
+                        2 * body.half_extents_m.z());
+    dGeomSetBody(r.geom, r.body);
+    dGeomSetData(r.geom, &tags_.back());
+    dGeomSetCategoryBits(r.geom, kCatRobot);
+    dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot | kCatRay);
+    robots_.push_back(r);
+  }
+}
+
+World::~World() = default;
+
+int World::robot_count() const { return static_cast<int>(robots_.size()); }
+
+void World::add_static_box(const BoxSpec& box) {
+  tags_.push_back({BodyKind::kStatic, static_cast<int>(statics_.size())});
+  dGeomID geom = dCreateBox(ode_->space, 2 * box.half_extents_m.x(), 2 * box.half_extents_m.y(),
+                            2 * box.half_extents_m.z());
+  dGeomSetPosition(geom, box.center_m.x(), box.center_m.y(), box.center_m.z());
+  dMatrix3 rotation;
+  dRFromAxisAndAngle(rotation, 0.0, 0.0, 1.0, box.yaw_rad);
+  dGeomSetRotation(geom, rotation);
+  dGeomSetData(geom, &tags_.back());
+  dGeomSetCategoryBits(geom, kCatStatic);
+  dGeomSetCollideBits(geom, kCatRobot | kCatRay);
+  statics_.push_back({tags_.back(), box.center_m, box.yaw_rad, box.half_extents_m});
+}
+
+void World::set_robot_input(int robot_id, const RobotInput& input) {
+  robots_.at(static_cast<size_t>(robot_id)).input = input;
+}
+
+void World::near_callback(void* data, dxGeom* o1, dxGeom* o2) { static_cast<World*>(data)->on_near(o1, o2); }
+
+void World::on_near(dxGeom* o1, dxGeom* o2) {
+  const auto* t1 = static_cast<const BodyTag*>(dGeomGetData(o1));
+  const auto* t2 = static_cast<const BodyTag*>(dGeomGetData(o2));
+  if (t1 == nullptr || t2 == nullptr) return;
+  if (t1->kind != BodyKind::kRobot && t2->kind != BodyKind::kRobot) return;
+  dContact contact[kMaxContacts];
+  const int n = dCollide(o1, o2, kMaxContacts, &contact[0].geom, sizeof(dContact));
+  if (n == 0) return;
+  if (t1->kind == BodyKind::kRobot) contacts_.touch(t1->id, *t2);
+  if (t2->kind == BodyKind::kRobot) contacts_.touch(t2->id, *t1);
+  for (int i = 0; i < n; ++i) {
+    contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    contact[i].surface.mu = kContactFriction;
+    contact[i].surface.soft_erp = 0.5;
+    contact[i].surface.soft_cfm = 1e-5;
+    dJointID joint = dJointCreateContact(ode_->world, ode_->contacts, &contact[i]);
+    dJointAttach(joint, dGeomGetBody(o1), dGeomGetBody(o2));
+  }
+}
+
+void World::step() {
+  for (Moving& m : moving_) {
+    const Eigen::Vector2d now = m.path.position_m();
+    dBodySetPosition(m.body, now.x(), now.y(), m.half_extents_m.z());
+    m.path.advance(dt_s_);
+    const Eigen::Vector2d v = m.path.velocity_mps();
+    dBodySetLinearVel(m.body, v.x(), v.y(), 0.0);
+  }
+  for (Robot& r : robots_) {
+    const RobotInput& in = r.input;
+    dBodyAddRelForce(r.body, in.forward_force_n, 0.0, 0.0);
+    dBodyAddRelForceAtRelPos(r.body, 0.0, in.turn_force_n, 0.0, r.half_extents_m.x(), 0.0, 0.0);
+    const dReal* v = dBodyGetLinearVel(r.body);
+    const double c = in.linear_damping * r.mass_kg;
+    dBodyAddForce(r.body, -c * v[0], -c * v[1], 0.0);
+    const dReal* w = dBodyGetAngularVel(r.body);
+    dBodyAddTorque(r.body, 0.0, 0.0, -kRobotAngularDamping * r.izz * w[2]);
+  }
+  contacts_.begin_tick();
+  dSpaceCollide(ode_->space, this, reinterpret_cast<dNearCallback*>(&World::near_callback));
+  collisions_ = contacts_.end_tick();
+  dWorldQuickStep(ode_->world, dt_s_);
+  dJointGroupEmpty(ode_->contacts);
+  // Hold robots upright on the floor: keep yaw and planar motion only (as ODE's
+  // plane-2D demo does after its joint), whatever hit them.
+  for (Robot& r : robots_) {
+    const dReal* p = dBodyGetPosition(r.body);
+    dBodySetPosition(r.body, p[0], p[1], r.half_extents_m.z());
+    set_yaw(r.body, yaw_of(r.body));
+    const dReal* v = dBodyGetLinearVel(r.body);
+    dBodySetLinearVel(r.body, v[0], v[1], 0.0);
+    const dReal* w = dBodyGetAngularVel(r.body);
+    dBodySetAngularVel(r.body, 0.0, 0.0, w[2]);
+  }
+  sim_time_s_ += dt_s_;
+}
+
+RobotPose World::robot_pose(int robot_id) const {
+  const Robot& r = robots_.at(static_cast<size_t>(robot_id));
+  const dReal* p = dBodyGetPosition(r.body);
+  const dReal* v = dBodyGetLinearVel(r.body);
+  const dReal* w = dBodyGetAngularVel(r.body);
+  return {{p[0], p[1]}, p[2], yaw_of(r.body), {v[0], v[1]}, w[2]};
+}
+
+void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
+  const Robot& r = robots_.at(static_cast<size_t>(robot_id));
+  const auto& rays = scenario_.sensors.rays;
+  hits.resize(rays.size());
+  const dReal* p = dBodyGetPosition(r.body);
+  const double yaw = yaw_of(r.body);
+  const double z = scenario_.sensors.height_m;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    const double a = yaw + rays[i].angle_rad;
+    RayHit& best = hits[i];
+    best = {rays[i].max_range_m, false, {}};
+    dGeomRaySetLength(ode_->ray, rays[i].max_range_m);
+    dGeomRaySet(ode_->ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
+    RayQuery query{r.tag, ode_->ray, &best};
+    dSpaceCollide2(ode_->ray, reinterpret_cast<dGeomID>(ode_->space), &query, &ray_callback);
+  }
+}
+
+OrientedRect World::footprint(const BodySnapshot& body) const {
+  return {body.center_m.head<2>(), body.half_extents_m.head<2>(), body.yaw_rad};
+}
+
+double World::clearance_m(int robot_id) const {
+  std::vector<BodySnapshot> bodies;
+  snapshot(bodies);
+  const Robot& self = robots_.at(static_cast<size_t>(robot_id));
+  const RobotPose pose = robot_pose(robot_id);
+  const OrientedRect hull{pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad};
+  double best = std::numeric_limits<double>::infinity();
+  for (const BodySnapshot& body : bodies) {
+    if (body.tag.kind == BodyKind::kRobot && body.tag.id == robot_id) continue;
+    const OrientedRect other = footprint(body);
+    const double centre_gap = (other.center_m - hull.center_m).norm() - other.bounding_radius_m() -
+                              hull.bounding_radius_m();
+    if (centre_gap >= best) continue;
+    best = std::min(best, rect_distance_m(hull, other));
+  }
+  return best;
+}
+
+void World::snapshot(std::vector<BodySnapshot>& bodies) const {
+  bodies.clear();
+  bodies.reserve(statics_.size() + moving_.size() + robots_.size());
+  bodies.insert(bodies.end(), statics_.begin(), statics_.end());
+  for (const Moving& m : moving_) {
+    const dReal* p = dBodyGetPosition(m.body);
+    bodies.push_back({*m.tag, {p[0], p[1], p[2]}, 0.0, m.half_extents_m});
+  }
+  for (const Robot& r : robots_) {
+    const dReal* p = dBodyGetPosition(r.body);
+    bodies.push_back({*r.tag, {p[0], p[1], p[2]}, yaw_of(r.body), r.half_extents_m});
+  }
+}
+
+}  // namespace fleet::sim

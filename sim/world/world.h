@@ -1,0 +1,110 @@
+// The ODE world of one run: floor, walls, static boxes, kinematic moving
+// obstacles and upright robot boxes driven by planar forces. No globals: the
+// collision callbacks get `this`. No I/O, no clock: the caller steps it.
+//
+// One step (fixed order, what makes runs reproducible):
+//   move kinematic obstacles -> apply robot forces in id order -> collide
+//   -> quick step -> clear contacts -> hold robots upright on the floor.
+// Sensing (cast_rays) and clearance are queries between steps.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/scenario/scenario.h"
+#include "sim/world/body_tag.h"
+#include "sim/world/contact_tracker.h"
+#include "sim/world/moving_path.h"
+#include "sim/world/planar_geometry.h"
+
+struct dxGeom;  // ODE's geom, kept out of this header
+
+namespace fleet::sim {
+
+// What the world does with a robot until the next command: forces in the
+// robot frame (forward at the centre, lateral at the front lever).
+struct RobotInput {
+  double forward_force_n{};
+  double turn_force_n{};
+  double linear_damping{};  // [1/s]: damping force = -linear_damping * mass * velocity
+};
+
+// The input that holds a robot still (reached, lost, missed deadline).
+RobotInput brake_input();
+
+struct RobotPose {
+  Eigen::Vector2d position_m{Eigen::Vector2d::Zero()};
+  double z_m{};
+  double yaw_rad{};
+  Eigen::Vector2d velocity_mps{Eigen::Vector2d::Zero()};  // world frame
+  double yaw_rate_radps{};
+};
+
+struct RayHit {
+  double range_m{};   // from the robot centre; max range when nothing hit
+  bool hit{};
+  BodyTag what;       // valid when hit
+};
+
+struct BodySnapshot {
+  BodyTag tag;
+  Eigen::Vector3d center_m{Eigen::Vector3d::Zero()};
+  double yaw_rad{};
+  Eigen::Vector3d half_extents_m{Eigen::Vector3d::Zero()};
+};
+
+// Angular damping the world always applies to robots, the thesis'
+// angularDamping 1.5 [1/s]: torque = -1.5 * Izz * yaw_rate.
+inline constexpr double kRobotAngularDamping = 1.5;
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int robot_count() const;
+  double dt_s() const { return dt_s_; }
+  double sim_time_s() const { return sim_time_s_; }
+  const Scenario& scenario() const { return scenario_; }
+
+  // Held until changed; applied at every step.
+  void set_robot_input(int robot_id, const RobotInput& input);
+  void step();
+
+  RobotPose robot_pose(int robot_id) const;
+  // True ranges of every ray of the robot's sensor layout (no noise), in layout order.
+  void cast_rays(int robot_id, std::vector<RayHit>& hits);
+  // Smallest distance from the robot's hull to any other body, seen from above.
+  double clearance_m(int robot_id) const;
+  // Collisions that began in the last step.
+  const std::vector<Collision>& collisions() const { return collisions_; }
+
+  void snapshot(std::vector<BodySnapshot>& bodies) const;
+
+ private:
+  struct Ode;
+  struct Robot;
+  struct Moving;
+
+  static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
+  void on_near(dxGeom* o1, dxGeom* o2);
+  void add_static_box(const BoxSpec& box);
+  OrientedRect footprint(const BodySnapshot& body) const;
+
+  Scenario scenario_;
+  double dt_s_;
+  double sim_time_s_{0.0};
+  std::unique_ptr<Ode> ode_;
+  std::vector<BodyTag> tags_;  // geom data points into this: reserved up front, never reallocated
+  std::vector<Robot> robots_;
+  std::vector<Moving> moving_;
+  std::vector<BodySnapshot> statics_;
+  ContactTracker contacts_;  // episodes end after 0.5 s apart at 60 Hz
+  std::vector<Collision> collisions_;
+};
+
+}  // namespace fleet::sim

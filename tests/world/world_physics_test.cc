@@ -1,0 +1,90 @@
+// The forces of the brief move the robot as documented; it stays upright on
+// the floor whatever hits it; contacts become one collision per episode.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim/world/world.h"
+#include "tests/world/world_fixtures.h"
+
+namespace fleet::sim {
+namespace {
+
+int count_collisions(World& world, int steps, BodyKind kind) {
+  int n = 0;
+  for (int i = 0; i < steps; ++i) {
+    world.step();
+    for (const Collision& c : world.collisions()) n += c.other.kind == kind ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(WorldPhysics, ForwardForceReachesDampedTerminalSpeed) {
+  World dut(testing::open_floor());
+  dut.set_robot_input(0, {20.0, 0.0, 1.0});  // terminal speed F / (c m) = 2 m/s
+  for (int i = 0; i < 60 * 10; ++i) dut.step();
+  const RobotPose pose = dut.robot_pose(0);
+  EXPECT_NEAR(pose.velocity_mps.x(), 2.0, 0.02);
+  EXPECT_NEAR(pose.velocity_mps.y(), 0.0, 1e-6);
+  EXPECT_NEAR(pose.yaw_rad, 0.0, 1e-9);
+  EXPECT_NEAR(pose.z_m, 1.0, 1e-9);
+}
+
+TEST(WorldPhysics, TurnForceAtTheFrontTurnsLeft) {
+  World dut(testing::open_floor());
+  dut.set_robot_input(0, {0.0, 10.0, 5.0});
+  for (int i = 0; i < 60; ++i) dut.step();
+  EXPECT_GT(dut.robot_pose(0).yaw_rad, 0.1);
+  EXPECT_GT(dut.robot_pose(0).yaw_rate_radps, 0.0);
+}
+
+TEST(WorldPhysics, DrivingIntoAWallIsOneStaticCollisionAndStaysUpright) {
+  Scenario s = testing::open_floor();
+  s.boxes.push_back({{6.0, 0.0, 1.5}, {1.0, 5.0, 1.5}, 0.0});
+  World dut(s);
+  dut.set_robot_input(0, {60.0, 0.0, 1.0});
+  EXPECT_EQ(count_collisions(dut, 60 * 8, BodyKind::kStatic), 1);
+  const RobotPose pose = dut.robot_pose(0);
+  EXPECT_NEAR(pose.position_m.x(), 4.0, 0.1) << "pressed against the wall face";
+  EXPECT_NEAR(pose.z_m, 1.0, 1e-9);
+  EXPECT_NEAR(dut.clearance_m(0), 0.0, 0.05);
+}
+
+TEST(WorldPhysics, TwoRobotsDrivenTogetherCollideOnceEach) {
+  Scenario s = testing::open_floor(1);
+  RobotSpec other;
+  other.start_m = {8.0, 0.0};
+  other.start_yaw_rad = M_PI;
+  s.robots.push_back(other);
+  World dut(s);
+  dut.set_robot_input(0, {40.0, 0.0, 1.0});
+  dut.set_robot_input(1, {40.0, 0.0, 1.0});
+  int per_robot[2] = {0, 0};
+  for (int i = 0; i < 60 * 6; ++i) {
+    dut.step();
+    for (const Collision& c : dut.collisions()) {
+      ASSERT_EQ(c.other.kind, BodyKind::kRobot);
+      ++per_robot[c.robot_id];
+    }
+  }
+  EXPECT_EQ(per_robot[0], 1);
+  EXPECT_EQ(per_robot[1], 1);
+}
+
+TEST(WorldPhysics, MovingObstaclePushesAParkedRobot) {
+  Scenario s = testing::open_floor();
+  MovingObstacleSpec m;
+  m.pattern = MovingPattern::kBackAndForth;
+  m.waypoints_m = {{-10.0, 0.0}, {10.0, 0.0}};
+  m.speed_mps = 1.0;
+  s.moving.push_back(m);
+  s.robots[0].start_m = {0.0, 0.0};
+  World dut(s);
+  dut.set_robot_input(0, brake_input());
+  EXPECT_EQ(count_collisions(dut, 60 * 12, BodyKind::kMoving), 1);
+  EXPECT_GT(dut.robot_pose(0).position_m.x(), 0.5) << "kinematic obstacles push, they are not pushed";
+  EXPECT_NEAR(dut.robot_pose(0).z_m, 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace fleet::sim
