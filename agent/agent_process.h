@@ -1,0 +1,32 @@
+// The fleet-agent process: one robot's controller wired to LCM.
+//
+//   FLEET_CONTROL (ANNOUNCE: learn run id; WELCOME: scenario params; STOP: exit)
+//   FLEET_SENSORS_<id> ──> Observation ──> Controller::step ──> FLEET_COMMAND_<id>
+//   FLEET_HELLO <── repeated until welcomed
+// A re-sent tick is answered with the same command: no tick is computed twice.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace fleet::agent {
+
+struct AgentOptions {
+  int robot_id{};
+  std::string lcm_url;
+  std::string run_id;                     // empty: join the first run announced
+  std::optional<std::string> controller;  // set: overrides the scenario's
+  std::map<std::string, double> params;   // --param overrides, applied last
+  double silence_timeout_s{5.0};          // world silent this long after joining: exit
+  double wait_timeout_s{60.0};            // no world at all this long: exit
+};
+
+inline constexpr int kAgentExitDone = 0;      // the run ended (STOP)
+inline constexpr int kAgentExitSilent = 1;    // the world vanished or never came
+inline constexpr int kAgentExitBadInput = 2;  // bad flags, parameters or sensor layout
+inline constexpr int kAgentExitRefused = 3;   // the world refused this agent
+
+int run_agent_process(const AgentOptions& options);
+
+}  // namespace fleet::agent
