@@ -1,1 +1,15 @@
-# placeholder
+# The behavior controllers (thesis and fleet): pure code, no LCM, no clock.
+add_library(fleet_controller STATIC
+  control_math.cc
+  controller.cc
+  controller_params.cc
+  fleet_controller.cc
+  ray_activation.cc
+  rule_table.cc
+  thesis_controller.cc
+  thresholds.cc
+  very_close.cc
+)
+target_include_directories(fleet_controller PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fleet_controller PUBLIC PkgConfig::EIGEN)
+fleet_warnings(fleet_controller)

@@ -1,1 +1,13 @@
-# placeholder
+# Controller tests: synthetic sensor readings and a tiny planar integrator.
+add_library(agent_test_support STATIC planar_sim.cc)
+target_link_libraries(agent_test_support PUBLIC fleet_controller PkgConfig::EIGEN)
+fleet_warnings(agent_test_support)
+
+fleet_add_test(agent_params_test SOURCES params_test.cc LIBS fleet_controller)
+fleet_add_test(agent_thresholds_test SOURCES thresholds_test.cc LIBS agent_test_support)
+fleet_add_test(agent_rule_table_test SOURCES rule_table_test.cc LIBS fleet_controller)
+fleet_add_test(agent_thesis_controller_test SOURCES thesis_controller_test.cc
+               LIBS agent_test_support)
+fleet_add_test(agent_fleet_controller_test SOURCES fleet_controller_test.cc
+               LIBS agent_test_support)
+fleet_add_test(agent_navigation_test SOURCES navigation_test.cc LIBS agent_test_support)

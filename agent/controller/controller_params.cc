@@ -1,0 +1,205 @@
+#include "agent/controller/controller_params.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "agent/controller/thresholds.h"
+
+namespace fleet::agent {
+namespace {
+
+enum class Bound { kPositive, kNonNegative, kAtLeastOne, kAboveOne, kFlag, kDamping, kAngle };
+
+// One row: where the value lives and what it may be. Exactly one member is set.
+struct Spec {
+  const char* name;
+  double ControllerParams::*number;
+  bool ControllerParams::*flag;
+  Bound bound;
+  const char* unit;
+  const char* help;
+};
+
+Spec num(const char* name, double ControllerParams::*m, Bound b, const char* unit,
+         const char* help) {
+  return Spec{name, m, nullptr, b, unit, help};
+}
+
+Spec flag(const char* name, bool ControllerParams::*m, const char* help) {
+  return Spec{name, nullptr, m, Bound::kFlag, "0/1", help};
+}
+
+using P = ControllerParams;
+using B = Bound;
+
+const std::vector<Spec>& specs() {
+  static const std::vector<Spec> table{
+      num("mass_kg", &P::mass_kg, B::kPositive, "kg", "robot mass"),
+      num("yaw_inertia_kgm2", &P::yaw_inertia_kgm2, B::kPositive, "kg m^2", "robot yaw inertia"),
+      num("lever_arm_m", &P::lever_arm_m, B::kPositive, "m",
+          "distance ahead of the centre where the turn force acts"),
+      num("angular_damping", &P::angular_damping, B::kNonNegative, "1/s",
+          "the world's yaw damping coefficient (thesis 1.5)"),
+      num("robot_half_extent_m", &P::robot_half_extent_m, B::kPositive, "m",
+          "centre to hull along x or y; short thresholds are counted from the hull"),
+      num("robot_radius_m", &P::robot_radius_m, B::kPositive, "m",
+          "r of equation (1): centre to the farthest hull point"),
+      num("control_dt_s", &P::control_dt_s, B::kPositive, "s", "time between two control ticks"),
+      num("v_max_mps", &P::v_max_mps, B::kPositive, "m/s", "V(max): goal-seeking speed"),
+      num("v_safe_mps", &P::v_safe_mps, B::kPositive, "m/s", "V(safe): speed while avoiding"),
+      num("brake_decel_mps2", &P::brake_decel_mps2, B::kPositive, "m/s^2",
+          "a_s: braking deceleration of equations (1) and (2)"),
+      num("t1_s", &P::t1_s, B::kNonNegative, "s", "t1: deceleration time V(max) -> V(safe)"),
+      num("t2_s", &P::t2_s, B::kNonNegative, "s", "t2: deceleration time V(safe) -> 0"),
+      num("t3_s", &P::t3_s, B::kNonNegative, "s", "t3: detection and reaction time"),
+      num("sensor_error_m", &P::sensor_error_m, B::kNonNegative, "m", "epsilon: sensor error"),
+      num("side_factor", &P::side_factor, B::kAboveOne, "",
+          "side threshold = side_factor * R * cos45 (the thesis asks for more than R*cos45)"),
+      num("dynamic_factor", &P::dynamic_factor, B::kAtLeastOne, "",
+          "threshold multiplier for robot and moving-obstacle hits (thesis: 2)"),
+      num("k_n", &P::k_n, B::kPositive, "N", "force weight k of Table 3.1"),
+      flag("sum_levels_2_3", &P::sum_levels_2_3,
+           "1: levels 2 and 3 add (appendix code); 0: level 2 silences level 3 (text)"),
+      num("damping_goal", &P::damping_goal, B::kDamping, "1/s",
+          "linear damping while goal seeking"),
+      num("damping_avoid", &P::damping_avoid, B::kDamping, "1/s", "linear damping while avoiding"),
+      num("damping_turn", &P::damping_turn, B::kDamping, "1/s",
+          "linear damping while turning on the spot"),
+      num("very_close_m", &P::very_close_m, B::kNonNegative, "m",
+          "hull clearance under which Very-Close vetoes motion towards the hit"),
+      num("speed_gain", &P::speed_gain, B::kNonNegative, "1/s", "forward speed regulator gain"),
+      num("max_force_n", &P::max_force_n, B::kPositive, "N", "cap on each force component"),
+      num("align_tolerance_deg", &P::align_tolerance_deg, B::kAngle, "deg",
+          "heading error under which goal seeking drives forward (thesis 1)"),
+      num("goal_tolerance_m", &P::goal_tolerance_m, B::kNonNegative, "m",
+          "brake and stop this close to the goal"),
+      num("turn_kp", &P::turn_kp, B::kNonNegative, "1/s^2", "heading regulator stiffness"),
+      num("turn_kd", &P::turn_kd, B::kNonNegative, "1/s", "heading regulator yaw-rate damping"),
+      num("max_turn_force_n", &P::max_turn_force_n, B::kPositive, "N",
+          "cap on the goal-seeking turn force"),
+      num("drive_cone_deg", &P::drive_cone_deg, B::kAngle, "deg",
+          "fleet: steer while driving when the heading error is inside this cone"),
+      flag("keep_right", &P::keep_right,
+           "fleet: turn right for robots and moving obstacles ahead (pass on their left)"),
+      num("yield_angle_deg", &P::yield_angle_deg, B::kAngle, "deg",
+          "fleet: keep-right aims this far right of the goal direction"),
+      num("yield_hold_s", &P::yield_hold_s, B::kNonNegative, "s",
+          "fleet: keep-right lasts this long after the robot or moving obstacle left the view"),
+      num("dynamic_slow_factor", &P::dynamic_slow_factor, B::kPositive, "",
+          "fleet: speed near robots and moving obstacles, as a fraction of V(safe)"),
+      flag("dynamic_front_long", &P::dynamic_front_long,
+           "fleet: the front ray reacts to robots and moving obstacles at the long threshold"),
+      flag("front_turn_to_goal", &P::front_turn_to_goal,
+           "fleet: a front-only hit turns towards the goal's side instead of always left"),
+      num("stuck_time_s", &P::stuck_time_s, B::kPositive, "s",
+          "fleet: avoiding without progress this long starts wall following"),
+      num("progress_eps_m", &P::progress_eps_m, B::kPositive, "m",
+          "fleet: improvement of the best goal distance that counts as progress"),
+      num("follow_distance_m", &P::follow_distance_m, B::kPositive, "m",
+          "fleet: wall following target distance, centre to wall"),
+      num("follow_kp", &P::follow_kp, B::kNonNegative, "1/(m s)",
+          "fleet: wall following yaw rate per metre of distance error"),
+      num("leave_margin_m", &P::leave_margin_m, B::kNonNegative, "m",
+          "fleet: leave the wall once this much closer to the goal than at entry"),
+      num("follow_max_s", &P::follow_max_s, B::kPositive, "s",
+          "fleet: give up one wall following episode after this long"),
+  };
+  return table;
+}
+
+const Spec& find_spec(const std::string& name) {
+  for (const Spec& spec : specs()) {
+    if (name == spec.name) return spec;
+  }
+  throw std::invalid_argument("unknown controller parameter '" + name +
+                              "' (see fleet-agent --help)");
+}
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+[[noreturn]] void reject(const Spec& spec, const std::string& rule, double value) {
+  throw std::invalid_argument("controller parameter '" + std::string(spec.name) + "' must be " +
+                              rule + ", got " + format(value));
+}
+
+void check_bound(const Spec& spec, double value) {
+  if (!std::isfinite(value)) reject(spec, "a finite number", value);
+  switch (spec.bound) {
+    case Bound::kPositive:
+      if (!(value > 0.0)) reject(spec, "> 0", value);
+      break;
+    case Bound::kNonNegative:
+      if (!(value >= 0.0)) reject(spec, ">= 0", value);
+      break;
+    case Bound::kAtLeastOne:
+      if (!(value >= 1.0)) reject(spec, ">= 1", value);
+      break;
+    case Bound::kAboveOne:
+      if (!(value > 1.0)) reject(spec, "> 1", value);
+      break;
+    case Bound::kFlag:
+      if (value != 0.0 && value != 1.0) reject(spec, "0 or 1", value);
+      break;
+    case Bound::kDamping:
+      if (!(value >= 0.0 && value <= 20.0)) reject(spec, "in [0, 20] (the world's clamp)", value);
+      break;
+    case Bound::kAngle:
+      if (!(value > 0.0 && value < 180.0)) reject(spec, "in (0, 180)", value);
+      break;
+  }
+}
+
+double read(const ControllerParams& params, const Spec& spec) {
+  if (spec.number) return params.*spec.number;
+  return params.*spec.flag ? 1.0 : 0.0;
+}
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+const std::vector<ParamInfo>& param_table() {
+  static const std::vector<ParamInfo> table = [] {
+    const ControllerParams defaults{};
+    std::vector<ParamInfo> rows;
+    for (const Spec& spec : specs()) {
+      rows.push_back(ParamInfo{spec.name, read(defaults, spec), spec.unit, spec.help});
+    }
+    return rows;
+  }();
+  return table;
+}
+
+void set_param(ControllerParams& params, const std::string& name, double value) {
+  const Spec& spec = find_spec(name);
+  check_bound(spec, value);
+  if (spec.number) {
+    params.*spec.number = value;
+  } else {
+    params.*spec.flag = value == 1.0;
+  }
+}
+
+double get_param(const ControllerParams& params, const std::string& name) {
+  return read(params, find_spec(name));
+}
+
+void validate_params(const ControllerParams& params) {
+  for (const Spec& spec : specs()) check_bound(spec, read(params, spec));
+  require(params.v_safe_mps < params.v_max_mps,
+          "controller parameter 'v_safe_mps' must be < v_max_mps (" + format(params.v_max_mps) +
+              "), got " + format(params.v_safe_mps));
+  require(params.robot_radius_m >= params.robot_half_extent_m,
+          "controller parameter 'robot_radius_m' must be >= robot_half_extent_m (" +
+              format(params.robot_half_extent_m) + "), got " + format(params.robot_radius_m));
+  compute_thresholds(params);  // throws when (1) and (2) give unusable thresholds
+}
+
+}  // namespace fleet::agent

@@ -1,0 +1,85 @@
+// Every tunable of the thesis and fleet controllers, with its default, and a
+// by-name table for `fleet-agent --help` and `--param name=value`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fleet::agent {
+
+struct ControllerParams {
+  // Robot model: the world's box robot (half-extents 1 m, 10 kg).
+  double mass_kg{10.0};
+  double yaw_inertia_kgm2{10.0 * (4.0 + 4.0) / 12.0};
+  double lever_arm_m{1.0};          // turn force acts this far ahead of the centre
+  double angular_damping{1.5};      // [1/s] the world's fixed yaw damping (thesis angularDamping)
+  double robot_half_extent_m{1.0};  // centre to hull along x or y
+  double robot_radius_m{1.41421356237};  // r of equation (1): centre to the farthest hull point
+  double control_dt_s{1.0 / 60.0};       // time per step() call
+
+  // Threshold inputs of equations (1) and (2).
+  double v_max_mps{2.0};
+  double v_safe_mps{1.2};
+  double brake_decel_mps2{2.0};  // a_s
+  double t1_s{0.4};              // V(max) -> V(safe) at a_s
+  double t2_s{0.6};              // V(safe) -> 0 at a_s
+  double t3_s{0.1};              // detection and reaction
+  double sensor_error_m{0.1};    // epsilon
+  double side_factor{1.25};      // side threshold = side_factor * R * cos45, must be > 1
+  double dynamic_factor{2.0};    // threshold multiplier for robot and moving hits
+
+  // Obstacle avoidance (Table 3.1) and speed regulation.
+  double k_n{20.0};            // weight k of Table 3.1
+  bool sum_levels_2_3{false};  // true: the appendix code (levels 2 and 3 add)
+  double damping_goal{1.0};    // [1/s] while driving to the goal
+  double damping_avoid{5.0};   // [1/s] while avoiding
+  double damping_turn{5.0};    // [1/s] while turning on the spot
+  double very_close_m{0.25};   // hull clearance under which Very-Close vetoes motion
+  double speed_gain{2.0};      // [1/s] forward speed regulator
+  double max_force_n{400.0};   // cap on each force component (the world's clamp)
+
+  // Goal seeking.
+  double align_tolerance_deg{1.0};
+  double goal_tolerance_m{0.5};   // brake and stop this close to the goal
+  double turn_kp{16.0};           // [1/s^2] heading regulator
+  double turn_kd{8.0};            // [1/s]
+  double max_turn_force_n{40.0};  // cap on the goal-seeking turn force
+
+  // Fleet controller only.
+  double drive_cone_deg{30.0};      // steer while driving inside this heading error
+  bool keep_right{true};            // pass robots and moving obstacles on their left
+  double yield_angle_deg{80.0};     // keep-right: aim this far right of the goal
+  double yield_hold_s{1.5};         // keep-right lasts this long after the last sighting
+  double dynamic_slow_factor{0.5};  // speed near robots / moving hits, fraction of V(safe)
+  bool dynamic_front_long{true};    // the front ray sees dynamic hits at the long threshold
+  bool front_turn_to_goal{true};    // a front-only hit turns towards the goal side
+  double stuck_time_s{4.0};         // no progress this long while avoiding: follow the wall
+  double progress_eps_m{0.5};       // progress = best goal distance improved by this much
+  double follow_distance_m{2.5};    // wall following: target centre-to-wall distance
+  double follow_kp{1.0};            // [1/(m s)] yaw rate per metre of wall distance error
+  double leave_margin_m{1.0};       // leave the wall when this much closer than at entry
+  double follow_max_s{60.0};        // give up wall following after this long
+};
+
+struct ParamInfo {
+  std::string name;
+  double default_value;
+  std::string unit;
+  std::string help;
+};
+
+// Every parameter, in declaration order; flags have the values 0 and 1.
+const std::vector<ParamInfo>& param_table();
+
+// Sets one parameter by name; throws std::invalid_argument for an unknown name
+// or a value outside the parameter's range.
+void set_param(ControllerParams& params, const std::string& name, double value);
+
+// Reads one parameter by name (flags give 0 or 1); throws like set_param.
+double get_param(const ControllerParams& params, const std::string& name);
+
+// Checks the parameters together (ranges and relations such as V(safe) <
+// V(max)); throws std::invalid_argument naming the offending parameter.
+void validate_params(const ControllerParams& params);
+
+}  // namespace fleet::agent

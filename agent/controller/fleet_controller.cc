@@ -1,0 +1,218 @@
+#include "agent/controller/fleet_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/controller/control_math.h"
+#include "agent/controller/ray_activation.h"
+#include "agent/controller/rule_table.h"
+#include "agent/controller/thesis_controller.h"
+#include "agent/controller/very_close.h"
+
+namespace fleet::agent {
+namespace {
+
+constexpr double kDegToRad = kPi / 180.0;
+
+// Range of a ray, or its full reach when it saw nothing.
+double seen_m(const RayReading& ray) {
+  return ray.hit == HitKind::kNone ? ray.max_range_m : ray.range_m;
+}
+
+}  // namespace
+
+FleetController::FleetController(const ControllerParams& params)
+    : params_(params), thresholds_(compute_thresholds(params)) {}
+
+Command fleet_goal_seeking(const ControllerParams& p, const Observation& o) {
+  const double error_rad = heading_error_rad(o);
+  const double cone_rad = p.drive_cone_deg * kDegToRad;
+  if (std::abs(error_rad) > cone_rad) return thesis_goal_seeking(p, o);
+  Command command;
+  command.behavior = Behavior::kGoalSeeking;
+  command.linear_damping = p.damping_goal;
+  command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
+  const double braking_room_m = std::max(0.0, distance_to_goal_m(o) - p.goal_tolerance_m);
+  const double target_mps = std::min(p.v_max_mps * (1.0 - std::abs(error_rad) / cone_rad),
+                                     std::sqrt(2.0 * p.brake_decel_mps2 * braking_room_m));
+  command.forward_force_n = speed_force_n(target_mps, o.forward_speed_mps, p.damping_goal, p);
+  return command;
+}
+
+void FleetController::reset_progress(double distance_m) {
+  best_distance_m_ = distance_m;
+  ticks_without_progress_ = 0;
+  avoided_since_progress_ = false;
+}
+
+void FleetController::track_progress(double distance_m, uint32_t static_mask) {
+  if (best_distance_m_ < 0.0 || distance_m < best_distance_m_ - params_.progress_eps_m) {
+    reset_progress(distance_m);
+    return;
+  }
+  ++ticks_without_progress_;
+  if (static_mask != 0) avoided_since_progress_ = true;
+}
+
+void FleetController::maybe_start_following(const Observation& o, double distance_m,
+                                            uint32_t static_mask) {
+  const double stuck_s = static_cast<double>(ticks_without_progress_) * params_.control_dt_s;
+  if (stuck_s < params_.stuck_time_s || !avoided_since_progress_ || static_mask == 0) return;
+  if (next_side_ != 0) {
+    follow_side_ = next_side_;
+  } else {
+    // Turn towards the more open side; the wall stays on the other one.
+    const double open_left = seen_m(o.rays[kFrontLeftLong]) + seen_m(o.rays[kLeft]);
+    const double open_right = seen_m(o.rays[kFrontRightLong]) + seen_m(o.rays[kRight]);
+    follow_side_ = open_right >= open_left ? 1 : -1;
+  }
+  mode_ = FleetMode::kFollow;
+  entry_distance_m_ = std::min(distance_m, best_distance_m_);
+  follow_ticks_ = 0;
+}
+
+bool FleetController::goal_way_clear(const Observation& o, uint32_t mask) const {
+  const double bearing_rad = heading_error_rad(o);
+  if (std::abs(bearing_rad) > 100.0 * kDegToRad) return false;
+  for (int i = 0; i < kSensorCount; ++i) {
+    const double off = std::abs(wrap_angle(kSensorLayout[i].angle_rad - bearing_rad));
+    if (off < 50.0 * kDegToRad && (mask & bit(i))) return false;
+  }
+  return true;
+}
+
+void FleetController::maybe_stop_following(const Observation& o, double distance_m, uint32_t mask) {
+  ++follow_ticks_;
+  const bool closer = distance_m < entry_distance_m_ - params_.leave_margin_m;
+  const bool timed_out =
+      static_cast<double>(follow_ticks_) * params_.control_dt_s > params_.follow_max_s;
+  if (!(closer && goal_way_clear(o, mask)) && !timed_out) return;
+  // A timed-out episode tries the other side next time; a good one lets the next choose.
+  next_side_ = timed_out ? -follow_side_ : 0;
+  mode_ = FleetMode::kSeek;
+  reset_progress(distance_m);
+}
+
+bool FleetController::dynamic_ahead(const Observation& o) const {
+  const RayReading& front = o.rays[kFront];
+  if (params_.dynamic_front_long && is_dynamic(front.hit) &&
+      front.range_m < params_.dynamic_factor * thresholds_.long_m) {
+    return true;
+  }
+  const RayReading& fl = o.rays[kFrontLeftLong];
+  const RayReading& fr = o.rays[kFrontRightLong];
+  return is_dynamic(fl.hit) && is_dynamic(fr.hit) &&
+         fl.range_m < ray_threshold_m(thresholds_, kFrontLeftLong, fl.hit) &&
+         fr.range_m < ray_threshold_m(thresholds_, kFrontRightLong, fr.hit);
+}
+
+Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dynamic) {
+  const ControllerParams& p = params_;
+  const double slow_mps = p.v_safe_mps * p.dynamic_slow_factor;
+  const uint32_t right_blocked = (mask & ~dynamic) & (bit(kFrontRightLong) | bit(kRight));
+
+  if (mask & kLevel1Mask) {
+    Command command = thesis_avoidance(p, o, mask);
+    if ((mask & kLevel1Mask) == bit(kFront)) {
+      double side = 1.0;  // the thesis always turns left
+      if ((dynamic & bit(kFront)) && p.keep_right && !right_blocked) {
+        side = -1.0;
+      } else if (!(dynamic & bit(kFront)) && p.front_turn_to_goal && heading_error_rad(o) < 0.0) {
+        side = -1.0;
+      }
+      command.turn_force_n = side * std::abs(command.turn_force_n);
+    }
+    return command;
+  }
+  if (p.keep_right && dynamic_ahead(o)) {
+    yield_ticks_left_ = static_cast<int64_t>(std::ceil(p.yield_hold_s / p.control_dt_s));
+  }
+  if (p.keep_right && !right_blocked && yield_ticks_left_ > 0 && (mask & ~dynamic) == 0) {
+    --yield_ticks_left_;
+    // Aim right of the goal at a walking pace: robots that all do this pass
+    // each other on the left, like a roundabout.
+    Observation aside = o;
+    const double bearing = heading_to_goal_rad(o) - p.yield_angle_deg * kDegToRad;
+    const double reach = std::max(distance_to_goal_m(o), 1.0);
+    aside.goal_x_m = o.x_m + reach * std::cos(bearing);
+    aside.goal_y_m = o.y_m + reach * std::sin(bearing);
+    Command command = fleet_goal_seeking(p, aside);
+    const double hold_n = p.mass_kg * p.damping_goal * slow_mps;
+    if (o.forward_speed_mps > slow_mps)
+      command.forward_force_n = std::min(command.forward_force_n, hold_n);
+    command.behavior = Behavior::kForwardMove;
+    return command;
+  }
+  if (yield_ticks_left_ > 0) --yield_ticks_left_;
+  if (mask != 0) {
+    Command command = thesis_avoidance(p, o, mask);
+    const double hold_n = p.mass_kg * p.damping_avoid * slow_mps;
+    if (dynamic != 0 && o.forward_speed_mps > slow_mps) {
+      command.forward_force_n = std::min(command.forward_force_n, hold_n);
+    }
+    return command;
+  }
+  return fleet_goal_seeking(p, o);
+}
+
+Command FleetController::follow_wall(const Observation& o) const {
+  const ControllerParams& p = params_;
+  const int s = follow_side_;
+  const RayReading& side = o.rays[s > 0 ? kLeft : kRight];
+  const RayReading& diag_long = o.rays[s > 0 ? kFrontLeftLong : kFrontRightLong];
+  const RayReading& diag_short = o.rays[s > 0 ? kFrontLeftShort : kFrontRightShort];
+  const RayReading& front = o.rays[kFront];
+
+  const double wall_m = std::min(seen_m(side), seen_m(diag_long) * std::cos(kQuarterPi));
+  const bool blocked =
+      (front.hit != HitKind::kNone &&
+       front.range_m < p.follow_distance_m + p.robot_half_extent_m) ||
+      (diag_short.hit != HitKind::kNone && diag_short.range_m < p.follow_distance_m);
+  const double max_rate = 1.0;  // rad/s, a gentle sweep
+  double rate = 0.0;
+  double speed = p.v_safe_mps;
+  if (blocked) {
+    rate = -s * max_rate;
+    speed = 0.0;
+  } else if (wall_m > 2.0 * p.follow_distance_m) {
+    speed = 0.8 * p.v_safe_mps;
+    rate = s * speed / p.follow_distance_m;  // round the corner
+  } else {
+    rate = s * clamp_abs(p.follow_kp * (wall_m - p.follow_distance_m), max_rate);
+  }
+  Command command;
+  command.behavior = Behavior::kFollowWall;
+  command.linear_damping = p.damping_avoid;
+  command.turn_force_n = yaw_rate_turn_force_n(rate, o.yaw_rate_radps, p);
+  command.forward_force_n = speed_force_n(speed, o.forward_speed_mps, p.damping_avoid, p);
+  return command;
+}
+
+Command FleetController::step(const Observation& o) {
+  check_observation(o);
+  const uint32_t mask = active_mask(thresholds_, o.rays);
+  const uint32_t dynamic = dynamic_mask(thresholds_, o.rays);
+  const uint32_t static_mask = mask & ~dynamic;
+  const double distance_m = distance_to_goal_m(o);
+
+  Command command;
+  if (distance_m <= params_.goal_tolerance_m) {
+    command = stop_at_goal(params_, o);
+  } else {
+    if (mode_ == FleetMode::kSeek) {
+      track_progress(distance_m, static_mask);
+      maybe_start_following(o, distance_m, static_mask);
+    } else {
+      maybe_stop_following(o, distance_m, mask);
+    }
+    const bool dynamic_close = (dynamic & kLevel1Mask) != 0;
+    command =
+        mode_ == FleetMode::kFollow && !dynamic_close ? follow_wall(o) : seek(o, mask, dynamic);
+  }
+  apply_very_close(params_, o.rays, command);
+  clamp_command(params_, command);
+  command.active_rays_mask = mask;
+  return command;
+}
+
+}  // namespace fleet::agent

@@ -1,0 +1,58 @@
+// The improved controller (`--controller fleet`): the thesis' Table 3.1 and
+// thresholds, plus
+//  - goal seeking that steers while driving and slows down on arrival;
+//  - keep-right for robots and moving obstacles ahead (the front ray sees
+//    them at the long threshold), slower speed near them;
+//  - a front-only static hit turns towards the goal's side;
+//  - escape from traps: avoiding without progress for stuck_time_s starts a
+//    bug-style wall following that remembers the goal distance at entry and
+//    leaves only once it is leave_margin_m closer with the goal way clear.
+#pragma once
+
+#include <cstdint>
+
+#include "agent/controller/controller.h"
+
+namespace fleet::agent {
+
+enum class FleetMode { kSeek, kFollow };
+
+class FleetController : public Controller {
+ public:
+  explicit FleetController(const ControllerParams& params);
+  Command step(const Observation& observation) override;
+  std::string name() const override { return "fleet"; }
+
+  // For tests and logs.
+  FleetMode mode() const { return mode_; }
+  int follow_side() const { return follow_side_; }  // +1: wall on the left, -1: on the right
+
+ private:
+  void track_progress(double distance_m, uint32_t static_mask);
+  void maybe_start_following(const Observation& observation, double distance_m,
+                             uint32_t static_mask);
+  void maybe_stop_following(const Observation& observation, double distance_m, uint32_t mask);
+  Command seek(const Observation& observation, uint32_t mask, uint32_t dynamic);
+  Command follow_wall(const Observation& observation) const;
+  bool dynamic_ahead(const Observation& observation) const;
+  bool goal_way_clear(const Observation& observation, uint32_t mask) const;
+  void reset_progress(double distance_m);
+
+  ControllerParams params_;
+  Thresholds thresholds_;
+  FleetMode mode_{FleetMode::kSeek};
+  double best_distance_m_{-1.0};  // best goal distance since the last reset; < 0: none yet
+  int64_t ticks_without_progress_{0};
+  bool avoided_since_progress_{false};
+  int follow_side_{1};
+  int next_side_{0};  // side the next episode must take; 0: choose by openness
+  double entry_distance_m_{0.0};
+  int64_t follow_ticks_{0};
+  int64_t yield_ticks_left_{0};  // keep-right stays on this many more ticks
+};
+
+// Fleet goal seeking: on-the-spot turn outside drive_cone_deg, else steer
+// while driving; speed limited so it can brake at a_s before the goal.
+Command fleet_goal_seeking(const ControllerParams& params, const Observation& observation);
+
+}  // namespace fleet::agent

@@ -1,0 +1,151 @@
+// The fleet controller's additions, from synthetic readings.
+#include "agent/controller/fleet_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "agent/controller/control_math.h"
+#include "agent/controller/rule_table.h"
+#include "tests/agent/synthetic.h"
+
+namespace fleet::agent {
+namespace {
+
+using testing::clear_observation;
+using testing::hit;
+
+class AgentFleetControllerTest : public ::testing::Test {
+ protected:
+  ControllerParams params_;
+  FleetController dut_{params_};
+  std::unique_ptr<Controller> thesis_{make_controller("thesis", params_)};
+};
+
+TEST_F(AgentFleetControllerTest, KeepsRightForARobotAheadTheThesisDoesNotSeeYet) {
+  Observation o = clear_observation();
+  o.forward_speed_mps = 2.0;
+  hit(o, kFront, 6.0, HitKind::kRobot);  // beyond 1 + 2d = 3.32, inside 2R = 7.98
+  EXPECT_EQ(thesis_->step(o).behavior, Behavior::kGoalSeeking);
+  const Command c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kForwardMove);
+  EXPECT_LT(c.turn_force_n, 0.0) << "turn right";
+  EXPECT_LT(c.forward_force_n, 0.0) << "slow down from 2 m/s";
+}
+
+TEST_F(AgentFleetControllerTest, KeepRightHoldsForAWhileAfterTheRobotLeftTheView) {
+  Observation seen = clear_observation();
+  hit(seen, kFront, 6.0, HitKind::kRobot);
+  dut_.step(seen);
+  const Command c = dut_.step(clear_observation());
+  EXPECT_EQ(c.behavior, Behavior::kForwardMove);
+  EXPECT_LT(c.turn_force_n, 0.0);
+  for (int i = 0; i < 200; ++i) dut_.step(clear_observation());
+  EXPECT_EQ(dut_.step(clear_observation()).behavior, Behavior::kGoalSeeking);
+}
+
+TEST_F(AgentFleetControllerTest, KeepRightCanBeSwitchedOff) {
+  params_.keep_right = false;
+  FleetController plain(params_);
+  Observation o = clear_observation();
+  hit(o, kFront, 6.0, HitKind::kRobot);
+  EXPECT_EQ(plain.step(o).behavior, Behavior::kGoalSeeking);
+}
+
+TEST_F(AgentFleetControllerTest, CloseRobotAheadBacksOffToTheRight) {
+  Observation o = clear_observation();
+  hit(o, kFront, 2.5, HitKind::kRobot);
+  const Command thesis = thesis_->step(o);
+  const Command c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kBackwardMove);
+  EXPECT_GT(thesis.turn_force_n, 0.0);
+  EXPECT_LT(c.turn_force_n, 0.0);
+  EXPECT_DOUBLE_EQ(c.forward_force_n, thesis.forward_force_n);
+}
+
+TEST_F(AgentFleetControllerTest, StaticFrontHitTurnsTowardsTheGoalSide) {
+  Observation o = clear_observation();
+  o.goal_x_m = 20.0;
+  o.goal_y_m = -3.0;  // slightly right
+  hit(o, kFront, 1.8);
+  EXPECT_GT(thesis_->step(o).turn_force_n, 0.0) << "the thesis always turns left";
+  EXPECT_LT(dut_.step(o).turn_force_n, 0.0);
+}
+
+TEST_F(AgentFleetControllerTest, SlowsDownNearAMovingObstacle) {
+  Observation o = clear_observation();
+  o.forward_speed_mps = 1.0;
+  hit(o, kRight, 5.0, HitKind::kMoving);  // inside the doubled side threshold
+  const Command c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kFollowWall);
+  EXPECT_LE(c.forward_force_n, 10.0 * 5.0 * 1.2 * 0.5 + 1e-9);
+}
+
+TEST_F(AgentFleetControllerTest, SteersWhileDrivingInsideTheCone) {
+  Observation o = clear_observation();
+  o.goal_y_m = 20.0 * std::tan(10.0 * kPi / 180.0);
+  const Command c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kGoalSeeking);
+  EXPECT_GT(c.turn_force_n, 0.0);
+  EXPECT_GT(c.forward_force_n, 0.0);
+  EXPECT_NEAR(thesis_->step(o).forward_force_n, 0.0, 1e-9) << "the thesis turns on the spot";
+}
+
+TEST_F(AgentFleetControllerTest, SlowsDownBeforeTheGoal) {
+  Observation far = clear_observation();
+  far.forward_speed_mps = 2.0;
+  Observation near = far;
+  near.goal_x_m = 0.8;  // 0.3 m of braking room: sqrt(2 * 2 * 0.3) = 1.1 m/s
+  EXPECT_NEAR(dut_.step(far).forward_force_n, 20.0, 1e-9);
+  EXPECT_LT(dut_.step(near).forward_force_n, 0.0);
+}
+
+TEST_F(AgentFleetControllerTest, StartsFollowingTheWallWhenStuckAndRemembersTheSide) {
+  // A wall ahead and left, no progress: after stuck_time_s the fleet follows it.
+  Observation o = clear_observation();
+  hit(o, kFront, 3.0);
+  hit(o, kFrontLeftLong, 3.0);
+  hit(o, kLeft, 3.0);
+  const int ticks = static_cast<int>(params_.stuck_time_s / params_.control_dt_s) + 2;
+  for (int i = 0; i < ticks; ++i) dut_.step(o);
+  EXPECT_EQ(dut_.mode(), FleetMode::kFollow);
+  EXPECT_EQ(dut_.follow_side(), 1) << "open to the right: turn right, wall on the left";
+  EXPECT_EQ(dut_.step(o).behavior, Behavior::kFollowWall);
+}
+
+TEST_F(AgentFleetControllerTest, LeavesTheWallOnlyWhenCloserWithTheGoalWayClear) {
+  Observation o = clear_observation();
+  hit(o, kFront, 3.0);
+  hit(o, kFrontLeftLong, 3.0);
+  hit(o, kLeft, 3.0);
+  const int ticks = static_cast<int>(params_.stuck_time_s / params_.control_dt_s) + 2;
+  for (int i = 0; i < ticks; ++i) dut_.step(o);
+  ASSERT_EQ(dut_.mode(), FleetMode::kFollow);
+
+  Observation clear_but_far = clear_observation();
+  clear_but_far.x_m = -5.0;  // farther from the goal than at entry
+  dut_.step(clear_but_far);
+  EXPECT_EQ(dut_.mode(), FleetMode::kFollow);
+
+  Observation closer_blocked = clear_observation();
+  closer_blocked.x_m = 5.0;
+  hit(closer_blocked, kFront, 1.8);
+  dut_.step(closer_blocked);
+  EXPECT_EQ(dut_.mode(), FleetMode::kFollow);
+
+  Observation closer_clear = clear_observation();
+  closer_clear.x_m = 5.0;
+  dut_.step(closer_clear);
+  EXPECT_EQ(dut_.mode(), FleetMode::kSeek);
+}
+
+TEST_F(AgentFleetControllerTest, ReportsTheActiveRays) {
+  Observation o = clear_observation();
+  hit(o, kLeft, 3.0);
+  hit(o, kFrontRightLong, 3.0);
+  EXPECT_EQ(dut_.step(o).active_rays_mask, bit(kLeft) | bit(kFrontRightLong));
+}
+
+}  // namespace
+}  // namespace fleet::agent

@@ -1,0 +1,26 @@
+// Synthetic observations for controller tests: a robot at the origin with the
+// world's default rays, and helpers to put a hit on one ray.
+#pragma once
+
+#include "agent/controller/observation.h"
+#include "agent/controller/sensor_layout.h"
+#include "tests/agent/planar_sim.h"
+
+namespace fleet::agent::testing {
+
+// Robot at the origin, yaw 0, at rest, goal straight ahead 20 m away, nothing seen.
+inline Observation clear_observation() {
+  Observation o;
+  o.goal_x_m = 20.0;
+  o.rays = default_rays();
+  return o;
+}
+
+inline Observation& hit(Observation& o, int sensor, double range_m,
+                        HitKind kind = HitKind::kStatic) {
+  o.rays[sensor].range_m = range_m;
+  o.rays[sensor].hit = kind;
+  return o;
+}
+
+}  // namespace fleet::agent::testing
