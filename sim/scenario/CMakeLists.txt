@@ -1,1 +1,17 @@
-# placeholder
+# Scenario files: parser, validation, generators (pure), plus the file I/O.
+add_library(fleet_scenario STATIC
+  default_sensors.cc
+  fleet_resize.cc
+  footprint.cc
+  generators.cc
+  layout_check.cc
+  scenario_error.cc
+  scenario_files.cc
+  scenario_parser.cc
+  seeded_random.cc
+  text_format.cc
+  yaml_fields.cc
+)
+target_include_directories(fleet_scenario PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fleet_scenario PUBLIC PkgConfig::YAMLCPP PkgConfig::EIGEN)
+fleet_warnings(fleet_scenario)

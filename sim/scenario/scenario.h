@@ -31,12 +31,15 @@ enum class MovingPattern { kBackAndForth, kLoop, kRandomWalk };
 
 struct MovingObstacleSpec {
   MovingPattern pattern{MovingPattern::kBackAndForth};
-  std::vector<Eigen::Vector2d> waypoints_m;        // back-and-forth: 2 points; loop: >= 2
+  // back-and-forth: >= 2 points, there and back; loop: >= 2, closed; random walk: empty
+  // (starts at the region centre) or 1 point, its start
+  std::vector<Eigen::Vector2d> waypoints_m;
   Eigen::Vector2d region_min_m{Eigen::Vector2d::Zero()};  // random walk region
   Eigen::Vector2d region_max_m{Eigen::Vector2d::Zero()};
   double speed_mps{1.0};
   Eigen::Vector3d half_extents_m{0.5, 0.5, 0.5};
-  uint64_t seed{0};                                 // random walk; 0 = derived from scenario seed and index
+  // random walk; 0 = derived from scenario seed and index (the parser always sets it)
+  uint64_t seed{0};
 };
 
 struct RobotSpec {
@@ -61,7 +64,7 @@ struct SensorSpec {
 };
 
 struct RobotBodySpec {
-  Eigen::Vector3d half_extents_m{0.5, 0.5, 0.5};  // the thesis robot is a cube
+  Eigen::Vector3d half_extents_m{1.0, 1.0, 1.0};  // the thesis robot: CreateCube(StartPoint, 1)
   double mass_kg{10.0};
 };
 
@@ -82,7 +85,7 @@ struct Scenario {
   SensorSpec sensors;
   RobotBodySpec robot_body;
   SteppingSpec stepping;
-  double goal_radius_m{1.0};
+  double goal_radius_m{2.0};  // a robot within this distance of its goal has reached it
 };
 
 }  // namespace fleet::sim

@@ -1,0 +1,17 @@
+# Appendix "Converse L Shape": the L mirrored, its arm at (gx - 6, gy + 8). The
+# robot comes from the north, on a line into the corner between the row and the arm.
+name: converse_l_shape
+description: The L mirrored (appendix); the robot comes at its inner corner
+seed: 1
+arena:
+  size_m: [100, 100]
+boxes:                                              # goal (0, -20)
+  - {center_m: [0, -17, 0], half_extents_m: 3}      # GoalPoint - (0, 0, -3)
+  - {center_m: [6, -17, 0], half_extents_m: 3}      # GoalPoint - (-6, 0, -3)
+  - {center_m: [-6, -17, 0], half_extents_m: 3}     # GoalPoint - (6, 0, -3)
+  - {center_m: [-6, -12, 0], half_extents_m: 3}     # GoalPoint - (6, 0, -8)
+robots:
+  - start_m: [4, 20]
+    goal_m: [0, -20]
+stepping:
+  max_time_s: 180
