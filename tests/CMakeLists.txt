@@ -10,7 +10,7 @@ function(fleet_add_test name)
     FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLEET_BINARY_DIR="${PROJECT_BINARY_DIR}")
   fleet_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 30
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 30
                        PROPERTIES ${ARG_PROPERTIES})
 endfunction()
 

@@ -8,8 +8,8 @@ namespace fleet::sim {
 namespace {
 
 // JSON has no infinity: a robot that never came near anything reports null.
-nlohmann::json finite_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+nlohmann::ordered_json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
 
 double round_to(double value, double step) { return std::round(value / step) * step; }
@@ -17,20 +17,20 @@ double round_to(double value, double step) { return std::round(value / step) * s
 }  // namespace
 
 std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& robots) {
-  nlohmann::json rejected = nlohmann::json::object();
+  nlohmann::ordered_json rejected = nlohmann::ordered_json::object();
   for (int i = 1; i < static_cast<int>(Rejection::kCount); ++i) {
     rejected[rejection_name(static_cast<Rejection>(i))] = run.rejected.by_reason[static_cast<size_t>(i)];
   }
   rejected["clamped"] = run.rejected.clamped;
 
-  nlohmann::json robot_list = nlohmann::json::array();
+  nlohmann::ordered_json robot_list = nlohmann::ordered_json::array();
   for (size_t i = 0; i < robots.size(); ++i) {
     const RobotMetrics& m = robots[i];
     robot_list.push_back({
         {"id", static_cast<int>(i)},
         {"status", status_name(m.status())},
         {"reached_goal", m.reached()},
-        {"time_to_goal_s", m.reached() ? nlohmann::json(round_to(m.time_to_goal_s(), 1e-4)) : nlohmann::json(nullptr)},
+        {"time_to_goal_s", m.reached() ? nlohmann::ordered_json(round_to(m.time_to_goal_s(), 1e-4)) : nlohmann::ordered_json(nullptr)},
         {"path_length_m", round_to(m.path_length_m(), 1e-4)},
         {"straight_line_m", round_to(m.straight_line_m(), 1e-4)},
         {"min_clearance_m", finite_or_null(round_to(m.min_clearance_m(), 1e-4))},
@@ -43,7 +43,7 @@ std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& r
   }
 
   const double rtf = run.wall_time_s > 0.0 ? run.sim_time_s / run.wall_time_s : 0.0;
-  nlohmann::json summary = {
+  nlohmann::ordered_json summary = {
       {"scenario", run.scenario},
       {"seed", run.seed},
       {"mode", run.mode},

@@ -1,1 +1,18 @@
-# placeholder
+# Integration tests: real processes, real LCM on private udpm ports, real logs.
+add_library(fleet_test_harness STATIC process_harness.cc fleet_run.cc)
+target_include_directories(fleet_test_harness PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(fleet_test_harness PUBLIC
+  FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEET_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(fleet_test_harness PUBLIC nlohmann_json::nlohmann_json)
+fleet_warnings(fleet_test_harness)
+
+# fleet_add_integration_test(<name> <source>): the executables under test are
+# built first; each case is a ctest test of its own, labelled integration.
+function(fleet_add_integration_test name source)
+  fleet_add_test(${name} SOURCES ${source}
+                 LIBS fleet_test_harness fleet_logreader fleet_lcmtypes
+                 PROPERTIES LABELS integration TIMEOUT 300)
+  add_dependencies(${name} fleet-sim fleet-agent fleet-logger)
+endfunction()
+
+fleet_add_integration_test(integration_foundation_test foundation_test.cc)

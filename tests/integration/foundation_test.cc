@@ -1,0 +1,110 @@
+// The first vertical slice end to end: real fleet-sim, fleet-agent and
+// lcm-logger processes on a private udpm URL, real log files.
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include <fleet/world_state_t.hpp>
+#include <gtest/gtest.h>
+
+#include "tests/integration/fleet_run.h"
+#include "tools/log/log_reader.h"
+
+namespace fleet::testing {
+namespace {
+
+void expect_reached_without_collision(const nlohmann::json& summary) {
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  for (const auto& robot : summary["robots"]) {
+    EXPECT_TRUE(robot["reached_goal"].get<bool>()) << robot.dump();
+    EXPECT_EQ(robot["collisions"]["static"], 0) << robot.dump();
+    EXPECT_EQ(robot["collisions"]["moving"], 0) << robot.dump();
+    EXPECT_EQ(robot["collisions"]["robot"], 0) << robot.dump();
+  }
+}
+
+// Re-encodes every FLEET_WORLD message without its run id, which is the only
+// field that differs between two runs of the same scenario and seed.
+std::vector<std::vector<uint8_t>> world_frames(const std::string& log) {
+  std::vector<std::vector<uint8_t>> frames;
+  for (fleet::world_state_t msg : log::read_channel<fleet::world_state_t>(log, "FLEET_WORLD")) {
+    msg.run_id.clear();
+    std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
+    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    frames.push_back(std::move(bytes));
+  }
+  return frames;
+}
+
+void expect_one_world_message_per_tick(const FleetRun& run) {
+  const auto frames = log::read_channel<fleet::world_state_t>(run.log_path(), "FLEET_WORLD");
+  const int64_t ticks = run.summary()["ticks"].get<int64_t>();
+  ASSERT_EQ(static_cast<int64_t>(frames.size()), ticks);
+  for (size_t i = 0; i < frames.size(); ++i) ASSERT_EQ(frames[i].tick, static_cast<int64_t>(i));
+}
+
+TEST(Foundation, OneRobotReachesTheGoalInEmpty) {
+  FleetRun run("empty", {"empty"});
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  expect_reached_without_collision(run.summary());
+  expect_one_world_message_per_tick(run);
+  EXPECT_EQ(run.agent_exit_codes(), std::vector<int>{0}) << "the agent exits by itself at run end";
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Foundation, OneRobotReachesTheGoalInLShape) {
+  FleetRun run("l_shape", {"l_shape", 1});
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  expect_reached_without_collision(run.summary());
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Foundation, AgentStartedBeforeTheWorld) {
+  RunSpec spec{"empty"};
+  spec.agents_first = true;
+  FleetRun run("agent_first", spec);
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  expect_reached_without_collision(run.summary());
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Foundation, AgentStartedAfterTheWorldIsUp) {
+  RunSpec spec{"empty"};
+  spec.skip_agents = {0};
+  FleetRun run("agent_after", spec);
+  run.start();
+  // Handshake, not a sleep: the world says it is waiting before the agent starts.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (read_file(run.dir() + "/logs/sim.log").find("fleet-sim: run") == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "fleet-sim never came up";
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  Child agent(run.agent_command(0), run.dir() + "/logs/agent-0.log");
+  EXPECT_EQ(run.finish(), 0);
+  EXPECT_EQ(agent.wait_for(10.0).value_or(-1), 0);
+  expect_reached_without_collision(run.summary());
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Foundation, SameSeedGivesIdenticalWorldSequences) {
+  RunSpec spec{"l_shape", 1, {"--seed", "3", "--max-time", "20"}};
+  FleetRun first("determinism_a", spec);
+  first.start();
+  ASSERT_EQ(first.finish(), 0);
+  FleetRun second("determinism_b", spec);
+  second.start();
+  ASSERT_EQ(second.finish(), 0);
+  const auto a = world_frames(first.log_path());
+  const auto b = world_frames(second.log_path());
+  ASSERT_GT(a.size(), 100u);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
+  EXPECT_TRUE(first.leftovers().empty());
+  EXPECT_TRUE(second.leftovers().empty());
+}
+
+}  // namespace
+}  // namespace fleet::testing

@@ -1,0 +1,137 @@
+// fleet-logger: records every message of an LCM URL into an LCM event log
+// (LCM's own log format and writer; lcm-logplayer and lcm-logger's readers
+// read it). It exists because lcm-logger 1.3.1 keeps LCM's default
+// subscription queue of 30 messages and drops messages when a lockstep world
+// publishes in bursts faster than it is scheduled; here the queue is
+// unbounded and the kernel receive buffer is the URL's recv_buf_size.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include <fleet/fleet_event_t.hpp>
+#include <lcm/lcm.h>
+
+#include "lcmtypes/transport/cli_flags.h"
+#include "lcmtypes/transport/stop_flag.h"
+#include "lcmtypes/transport/wall_clock.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: fleet-logger --lcm-url URL [flags] FILE
+
+Records every LCM message on URL into FILE (an LCM event log), losing none
+while the machine keeps up on average.
+
+  --lcm-url URL       LCM provider to record (udpm://...; add recv_buf_size=N
+                      to size the kernel receive buffer for bursts)
+  --channel REGEX     only channels matching REGEX (default .*)
+  --ready-file PATH   create PATH once subscribed (a readiness handshake)
+  --until-run-end     exit by itself once the run's FLEET_EVENTS run end is
+                      logged and the network has been quiet for 0.2 s
+  --flush-ms MS       flush the file this often (default 100)
+  --help              this text
+
+SIGINT / SIGTERM flush and close the log. Exit codes: 0 done, 1 I/O or LCM
+failure, 2 bad flags.
+)";
+
+struct Recorder {
+  lcm_eventlog_t* log{};
+  int64_t events{};
+  bool run_end_seen{};
+  bool write_failed{};
+};
+
+void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
+  auto* recorder = static_cast<Recorder*>(user);
+  lcm_eventlog_event_t event{};
+  event.eventnum = recorder->events;
+  event.timestamp = buffer->recv_utime;
+  event.channellen = static_cast<int32_t>(std::strlen(channel));
+  event.datalen = static_cast<int32_t>(buffer->data_size);
+  event.channel = const_cast<char*>(channel);
+  event.data = buffer->data;
+  if (lcm_eventlog_write_event(recorder->log, &event) != 0) {
+    recorder->write_failed = true;
+    return;
+  }
+  ++recorder->events;
+  if (std::strcmp(channel, "FLEET_EVENTS") == 0) {
+    fleet::fleet_event_t msg;
+    if (msg.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) > 0 &&
+        msg.kind == fleet::fleet_event_t::RUN_END) {
+      recorder->run_end_seen = true;
+    }
+  }
+}
+
+int do_main(int argc, char** argv) {
+  fleet::transport::CliFlags flags({"lcm-url", "channel", "ready-file", "flush-ms"}, {"until-run-end", "help"});
+  flags.parse(argc, argv, true);
+  if (flags.has("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (flags.positional().size() != 1) throw fleet::transport::FlagError("expected one output FILE (see --help)");
+  const auto url = flags.get("lcm-url");
+  if (!url) throw fleet::transport::FlagError("--lcm-url URL is required (see --help)");
+  const std::string path = flags.positional()[0];
+  const int64_t flush_us = static_cast<int64_t>(flags.get_double("flush-ms").value_or(100.0) * 1000.0);
+
+  Recorder recorder;
+  recorder.log = lcm_eventlog_create(path.c_str(), "w");
+  if (recorder.log == nullptr) {
+    std::fprintf(stderr, "fleet-logger: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+    return 1;
+  }
+  lcm_t* lcm = lcm_create(url->c_str());
+  if (lcm == nullptr) {
+    std::fprintf(stderr, "fleet-logger: cannot open LCM on '%s'\n", url->c_str());
+    lcm_eventlog_destroy(recorder.log);
+    return 1;
+  }
+  lcm_subscription_t* subscription =
+      lcm_subscribe(lcm, flags.get_or("channel", ".*").c_str(), &on_message, &recorder);
+  lcm_subscription_set_queue_capacity(subscription, 0);  // 0: unbounded, never drop
+  fleet::transport::install_stop_handlers();
+  if (const auto ready = flags.get("ready-file")) {
+    if (FILE* f = std::fopen(ready->c_str(), "w")) std::fclose(f);
+  }
+
+  const bool until_run_end = flags.has("until-run-end");
+  int64_t next_flush_us = fleet::transport::monotonic_us() + flush_us;
+  while (!fleet::transport::stop_requested() && !recorder.write_failed) {
+    const int got = lcm_handle_timeout(lcm, recorder.run_end_seen ? 200 : 50);
+    if (got == 0 && until_run_end && recorder.run_end_seen) break;  // quiet after the end
+    if (got < 0) break;
+    if (fleet::transport::monotonic_us() >= next_flush_us) {
+      std::fflush(recorder.log->f);
+      next_flush_us = fleet::transport::monotonic_us() + flush_us;
+    }
+  }
+  // Take what is already queued before closing.
+  while (!recorder.write_failed && lcm_handle_timeout(lcm, 0) > 0) {
+  }
+  lcm_destroy(lcm);
+  lcm_eventlog_destroy(recorder.log);
+  if (recorder.write_failed) {
+    std::fprintf(stderr, "fleet-logger: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return do_main(argc, argv);
+  } catch (const fleet::transport::FlagError& error) {
+    std::fprintf(stderr, "fleet-logger: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "fleet-logger: %s\n", error.what());
+    return 1;
+  }
+}
