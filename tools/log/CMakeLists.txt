@@ -1,1 +1,5 @@
-# placeholder
+# Reading LCM event logs (lcm-logger files) through LCM's own C reader.
+add_library(fleet_logreader STATIC log_reader.cc)
+target_include_directories(fleet_logreader PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fleet_logreader PUBLIC PkgConfig::LCM)
+fleet_warnings(fleet_logreader)

@@ -1,0 +1,56 @@
+// One world frame as plain values: what the renderer draws. Built from a
+// fleet::world_state_t by frame_decode.h; nothing else sees LCM types.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace fleet::render {
+
+// Numbers match fleet::body_t::KIND_*.
+enum class BodyKind : int8_t { kStatic = 1, kMoving = 2, kRobot = 3 };
+
+struct Body {
+  int id{};
+  BodyKind kind{BodyKind::kStatic};
+  Eigen::Vector3f center_m{Eigen::Vector3f::Zero()};
+  float yaw_rad{};
+  Eigen::Vector3f half_extents_m{Eigen::Vector3f::Zero()};
+};
+
+struct Ray {
+  float angle_rad{};    // robot frame, CCW positive
+  float max_range_m{};
+  float range_m{};      // measured from the robot centre
+  int8_t hit_kind{};    // fleet::ray_reading_t::HIT_*
+  bool active{};        // its bit is set in the robot's active_rays_mask
+};
+
+// Numbers match fleet::robot_state_t::STATUS_*.
+enum class RobotStatus : int8_t { kRunning = 0, kReached = 1, kStuck = 2, kLost = 3 };
+
+struct Robot {
+  int id{};
+  RobotStatus status{RobotStatus::kRunning};
+  int8_t behavior{};          // fleet::robot_command_t::BEHAVIOR_*
+  Eigen::Vector2f goal_m{Eigen::Vector2f::Zero()};
+  float speed_mps{};
+  std::vector<Ray> rays;
+  bool has_body{};            // false when the frame carries no KIND_ROBOT body with this id
+  Body body;                  // pose and size, from the KIND_ROBOT body
+};
+
+struct Frame {
+  int64_t tick{};
+  double sim_time_s{};
+  std::string scenario;
+  float arena_x_m{};  // full extents, centred on the origin
+  float arena_y_m{};
+  std::vector<Body> bodies;   // static and moving obstacles (robots are in `robots`)
+  std::vector<Robot> robots;  // ordered by id
+};
+
+}  // namespace fleet::render
