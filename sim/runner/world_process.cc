@@ -549,6 +549,22 @@ class WorldProcess {
     if (kind == fleet::run_control_t::WELCOME && robot_id >= 0 && robot_id < world_.robot_count()) {
       const RobotSpec& spec = scenario_.robots[static_cast<size_t>(robot_id)];
       msg.controller = spec.controller.empty() ? options_.controller : spec.controller;
+      // The world is the authority on the body and the control period; the
+      // scenario's per-robot parameters come after and may override them.
+      const RobotBodySpec& body = scenario_.robot_body;
+      const Eigen::Vector3d& h = body.half_extents_m;
+      const std::pair<const char*, double> physical[] = {
+          {"mass_kg", body.mass_kg},
+          {"yaw_inertia_kgm2", body.mass_kg * 4.0 * (h.x() * h.x() + h.y() * h.y()) / 12.0},
+          {"lever_arm_m", h.x()},
+          {"robot_half_extent_m", std::max(h.x(), h.y())},
+          {"robot_radius_m", h.head<2>().norm()},
+          {"control_dt_s", 1.0 / scenario_.stepping.control_rate_hz},
+      };
+      for (const auto& [name, value] : physical) {
+        msg.param_names.push_back(name);
+        msg.param_values.push_back(value);
+      }
       for (const auto& [name, value] : spec.controller_params) {
         msg.param_names.push_back(name);
         msg.param_values.push_back(value);
