@@ -1,5 +1,11 @@
 add_subdirectory(controller)
 
-add_executable(fleet-agent main.cc agent_process.cc)
-target_link_libraries(fleet-agent PRIVATE fleet_controller fleet_transport fleet_lcmtypes)
+# The agent's LCM loop, a library so test agents can drive it with their own controller.
+add_library(fleet_agent_process STATIC agent_process.cc)
+target_include_directories(fleet_agent_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fleet_agent_process PUBLIC fleet_controller fleet_transport fleet_lcmtypes)
+fleet_warnings(fleet_agent_process)
+
+add_executable(fleet-agent main.cc)
+target_link_libraries(fleet-agent PRIVATE fleet_agent_process)
 fleet_warnings(fleet-agent)

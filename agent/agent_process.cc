@@ -121,7 +121,7 @@ class AgentProcess {
     try {
       for (size_t i = 0; i < msg.param_names.size(); ++i) set_param(params, msg.param_names[i], msg.param_values[i]);
       for (const auto& [key, value] : options_.params) set_param(params, key, value);
-      controller_ = make_controller(name, params);
+      controller_ = options_.make(name, params);
     } catch (const std::invalid_argument& error) {
       std::fprintf(stderr, "fleet-agent %d: %s\n", options_.robot_id, error.what());
       exit_code_ = kAgentExitBadInput;

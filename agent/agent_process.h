@@ -6,11 +6,19 @@
 // A re-sent tick is answered with the same command: no tick is computed twice.
 #pragma once
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "agent/controller/controller.h"
+
 namespace fleet::agent {
+
+// Makes the controller once the world has welcomed the agent; throws
+// std::invalid_argument for a bad name or parameters.
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const std::string& name, const ControllerParams&)>;
 
 struct AgentOptions {
   int robot_id{};
@@ -20,6 +28,7 @@ struct AgentOptions {
   std::map<std::string, double> params;   // --param overrides, applied last
   double silence_timeout_s{5.0};          // world silent this long after joining: exit
   double wait_timeout_s{60.0};            // no world at all this long: exit
+  ControllerFactory make{make_controller};  // tests drive robots with their own controllers
 };
 
 inline constexpr int kAgentExitDone = 0;      // the run ended (STOP)

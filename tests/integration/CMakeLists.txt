@@ -6,13 +6,18 @@ target_compile_definitions(fleet_test_harness PUBLIC
 target_link_libraries(fleet_test_harness PUBLIC nlohmann_json::nlohmann_json)
 fleet_warnings(fleet_test_harness)
 
+add_executable(fleet-scripted-agent scripted_agent.cc)
+target_link_libraries(fleet-scripted-agent PRIVATE fleet_agent_process)
+fleet_warnings(fleet-scripted-agent)
+
 # fleet_add_integration_test(<name> <source>): the executables under test are
 # built first; each case is a ctest test of its own, labelled integration.
 function(fleet_add_integration_test name source)
   fleet_add_test(${name} SOURCES ${source}
                  LIBS fleet_test_harness fleet_logreader fleet_lcmtypes
                  PROPERTIES LABELS integration TIMEOUT 300)
-  add_dependencies(${name} fleet-sim fleet-agent fleet-logger)
+  add_dependencies(${name} fleet-sim fleet-agent fleet-logger fleet-scripted-agent)
 endfunction()
 
 fleet_add_integration_test(integration_foundation_test foundation_test.cc)
+fleet_add_integration_test(integration_world_test world_test.cc)

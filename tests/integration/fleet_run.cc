@@ -15,8 +15,13 @@ std::string sim_binary() { return std::string(FLEET_BINARY_DIR) + "/sim/fleet-si
 std::string logger_binary() { return std::string(FLEET_BINARY_DIR) + "/tools/logger/fleet-logger"; }
 std::string agent_binary() { return std::string(FLEET_BINARY_DIR) + "/agent/fleet-agent"; }
 std::string scenario_file(const std::string& name) {
+  if (name.find('/') != std::string::npos) return name;
   return std::string(FLEET_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
+std::string test_scenario(const std::string& name) {
+  return std::string(FLEET_SOURCE_DIR) + "/tests/integration/scenarios/" + name + ".yaml";
+}
+std::string scripted_agent_binary() { return std::string(FLEET_BINARY_DIR) + "/tests/integration/fleet-scripted-agent"; }
 
 FleetRun::FleetRun(const std::string& name, RunSpec spec) : spec_(std::move(spec)) {
   dir_ = fresh_dir(name);
@@ -76,7 +81,8 @@ void FleetRun::start_world() {
 }
 
 std::vector<std::string> FleetRun::agent_command(int id) const {
-  std::vector<std::string> argv{agent_binary(), "--id", std::to_string(id), "--lcm-url", url_, "--run-id", run_id_};
+  const std::string program = spec_.agent_program.empty() ? agent_binary() : spec_.agent_program;
+  std::vector<std::string> argv{program, "--id", std::to_string(id), "--lcm-url", url_, "--run-id", run_id_};
   argv.insert(argv.end(), spec_.agent_args.begin(), spec_.agent_args.end());
   return argv;
 }

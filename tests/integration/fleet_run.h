@@ -18,14 +18,19 @@ std::string logger_binary();
 std::string scenario_file(const std::string& name);
 
 struct RunSpec {
-  std::string scenario;                   // built-in name
+  std::string scenario;                   // built-in name, or a path (contains '/')
   int agents{-1};                         // -1: the scenario's count
   std::vector<std::string> sim_args;      // extra fleet-sim flags
   std::vector<std::string> agent_args;    // extra fleet-agent flags (every agent)
   bool agents_first{false};               // start the agents before the world
   std::vector<int> skip_agents;           // robot ids whose agent the test starts itself
   double timeout_s{240.0};
+  std::string agent_program;              // empty: fleet-agent
 };
+
+// A scenario file of the tests' own (tests/integration/scenarios/NAME.yaml).
+std::string test_scenario(const std::string& name);
+std::string scripted_agent_binary();
 
 class FleetRun {
  public:
