@@ -35,6 +35,8 @@ message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
   --retry-ms MS          lockstep: re-send sensors to a late agent (default 20)
   --deadline-ms MS       lockstep: then brake the robot for the tick (default 250)
   --lost-timeout SEC     an agent silent this long is lost (default 2)
+  --rejoin-timeout SEC   when every agent is lost, wait this long for one to
+                         rejoin before aborting (default 10)
   --command-timeout SEC  realtime: an older command brakes the robot (default 0.25)
   --status-interval SEC  status line period on stdout (default 0.5)
   --check                validate the scenario, print robots=N, start nothing
@@ -67,7 +69,7 @@ int list_scenarios(const std::string& dir) {
 int do_main(int argc, char** argv) {
   fleet::transport::CliFlags flags(
       {"scenario", "agents", "seed", "mode", "max-time", "lcm-url", "run-id", "controller", "summary",
-       "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "command-timeout", "status-interval",
+       "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "rejoin-timeout", "command-timeout", "status-interval",
        "list-scenarios"},
       {"check", "help"});
   flags.parse(argc, argv);
@@ -118,6 +120,7 @@ int do_main(int argc, char** argv) {
   positive("retry-ms", options.retry_ms);
   positive("deadline-ms", options.deadline_ms);
   positive("lost-timeout", options.lost_timeout_s);
+  positive("rejoin-timeout", options.rejoin_timeout_s);
   positive("command-timeout", options.command_timeout_s);
   positive("status-interval", options.status_interval_s);
 

@@ -55,6 +55,7 @@ std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& r
       {"real_time_factor", round_to(rtf, 1e-2)},
       {"outcome", run.outcome},
       {"overruns", run.overruns},
+      {"resent_sensors", run.resent_sensors},
       {"rejected_messages", rejected},
       {"robots", robot_list},
   };

@@ -20,7 +20,8 @@ struct RunFacts {
   double wall_time_s{};
   std::string outcome;       // all_reached | timeout | aborted
   std::string abort_reason;  // empty unless aborted
-  int64_t overruns{};
+  int64_t overruns{};        // realtime: control periods that overran
+  int64_t resent_sensors{};  // lockstep: sensor messages re-sent to late agents
   RejectionCounts rejected;
 };
 

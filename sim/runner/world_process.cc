@@ -120,7 +120,7 @@ class WorldProcess {
       advance();
       maybe_print_status(false);
       if (all_reached()) return finish("all_reached");
-      if (none_driven()) {
+      if (none_driven() && !wait_for_rejoin()) {
         abort_reason_ = "every robot that has not reached its goal lost its agent";
         return finish("aborted");
       }
@@ -152,6 +152,25 @@ class WorldProcess {
       if (now >= next_announce_us) {
         publish_control(fleet::run_control_t::ANNOUNCE, -1, 0, "");
         next_announce_us = now + static_cast<int64_t>(kAnnounceIntervalS * 1e6);
+      }
+      lcm_->handleTimeout(20);
+    }
+    return true;
+  }
+
+  // No robot left to drive: hold the world still and give a restarted agent
+  // the chance to rejoin before giving up.
+  bool wait_for_rejoin() {
+    std::fprintf(stderr, "fleet-sim: no agent left to drive a robot; waiting %.0f s for one to rejoin\n",
+                 options_.rejoin_timeout_s);
+    const int64_t deadline_us = transport::monotonic_us() + static_cast<int64_t>(options_.rejoin_timeout_s * 1e6);
+    int64_t next_heartbeat_us = 0;
+    while (none_driven()) {
+      const int64_t now = transport::monotonic_us();
+      if (now > deadline_us || transport::stop_requested()) return false;
+      if (now >= next_heartbeat_us) {
+        publish_control(fleet::run_control_t::HEARTBEAT, -1, 0, "");
+        next_heartbeat_us = now + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
       }
       lcm_->handleTimeout(20);
     }
@@ -265,6 +284,7 @@ class WorldProcess {
       }
       if (now >= next_retry_us) {
         for (int id : waiting) publish_sensors(id);
+        resent_sensors_ += static_cast<int64_t>(waiting.size());
         next_retry_us = now + retry_us;
       }
       if (now >= next_heartbeat_us) {
@@ -412,6 +432,7 @@ class WorldProcess {
     facts.outcome = outcome_;
     facts.abort_reason = abort_reason_;
     facts.overruns = overruns_;
+    facts.resent_sensors = resent_sensors_;
     facts.rejected = rejected_;
     const std::string tmp = options_.summary_path + ".tmp";
     {
@@ -594,6 +615,7 @@ class WorldProcess {
   int64_t next_status_us_{0};
   int64_t next_period_us_{0};
   int64_t overruns_{0};
+  int64_t resent_sensors_{0};
   std::string outcome_;
   std::string abort_reason_;
 };

@@ -24,6 +24,7 @@ struct ProcessOptions {
   double retry_ms{20.0};         // lockstep: re-send a tick's sensors to a late agent
   double deadline_ms{250.0};     // lockstep: then the robot brakes for this tick
   double lost_timeout_s{2.0};    // an agent silent this long is lost
+  double rejoin_timeout_s{10.0}; // every agent lost: wait this long for one to come back
   double command_timeout_s{0.25};  // realtime: an older command brakes the robot
   double status_interval_s{0.5};   // status lines on stdout
 };

@@ -21,3 +21,4 @@ endfunction()
 
 fleet_add_integration_test(integration_foundation_test foundation_test.cc)
 fleet_add_integration_test(integration_world_test world_test.cc)
+fleet_add_integration_test(integration_reliability_test reliability_test.cc)

@@ -135,6 +135,15 @@ std::vector<pid_t> processes_mentioning(const std::string& needle) {
   return found;
 }
 
+bool wait_for_text(const std::string& path, const std::string& text, double timeout_s) {
+  const auto deadline = deadline_after(timeout_s);
+  while (read_file(path).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    pause_briefly();
+  }
+  return true;
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   std::stringstream buffer;

@@ -39,5 +39,7 @@ bool wait_for_file(const std::string& path, double timeout_s);
 // Pids of live processes whose command line contains `needle`.
 std::vector<pid_t> processes_mentioning(const std::string& needle);
 std::string read_file(const std::string& path);
+// Polls a log file until it contains `text` (a handshake on what a process printed).
+bool wait_for_text(const std::string& path, const std::string& text, double timeout_s);
 
 }  // namespace fleet::testing

@@ -1,6 +1,8 @@
 // fleet-scripted-agent: a test agent speaking the real protocol (the
 // fleet-agent loop) with a fixed command instead of a behavior controller:
-// it drives straight ahead with --force N (0 parks the robot).
+// it drives straight ahead with --force N (0 parks the robot), and with
+// --nan-every K answers every K-th tick with NaN forces.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -12,10 +14,13 @@ namespace {
 
 class FixedCommand : public fleet::agent::Controller {
  public:
-  FixedCommand(double force_n, double damping) : force_n_(force_n), damping_(damping) {}
+  FixedCommand(double force_n, double damping, long nan_every)
+      : force_n_(force_n), damping_(damping), nan_every_(nan_every) {}
   fleet::agent::Command step(const fleet::agent::Observation&) override {
     fleet::agent::Command command;
-    command.forward_force_n = force_n_;
+    ++steps_;
+    const bool poison = nan_every_ > 0 && steps_ % nan_every_ == 0;
+    command.forward_force_n = poison ? std::nan("") : force_n_;
     command.linear_damping = damping_;
     command.behavior = force_n_ == 0.0 ? fleet::agent::Behavior::kStop : fleet::agent::Behavior::kGoalSeeking;
     return command;
@@ -25,13 +30,15 @@ class FixedCommand : public fleet::agent::Controller {
  private:
   double force_n_;
   double damping_;
+  long nan_every_;
+  long steps_{0};
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    fleet::transport::CliFlags flags({"id", "lcm-url", "run-id", "force", "damping", "silence-timeout"}, {"help"});
+    fleet::transport::CliFlags flags({"id", "lcm-url", "run-id", "force", "damping", "silence-timeout", "nan-every"}, {"help"});
     flags.parse(argc, argv);
     if (flags.has("help")) {
       std::puts("usage: fleet-scripted-agent --id N --lcm-url URL [--run-id ID] [--force N] [--damping C]");
@@ -45,8 +52,9 @@ int main(int argc, char** argv) {
     options.silence_timeout_s = flags.get_double("silence-timeout").value_or(5.0);
     const double force = flags.get_double("force").value_or(60.0);
     const double damping = flags.get_double("damping").value_or(1.0);
-    options.make = [force, damping](const std::string&, const fleet::agent::ControllerParams&) {
-      return std::make_unique<FixedCommand>(force, damping);
+    const long nan_every = static_cast<long>(flags.get_int("nan-every").value_or(0));
+    options.make = [force, damping, nan_every](const std::string&, const fleet::agent::ControllerParams&) {
+      return std::make_unique<FixedCommand>(force, damping, nan_every);
     };
     fleet::transport::install_stop_handlers();
     return fleet::agent::run_agent_process(options);

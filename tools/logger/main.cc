@@ -29,6 +29,8 @@ while the machine keeps up on average.
   --ready-file PATH   create PATH once subscribed (a readiness handshake)
   --until-run-end     exit by itself once the run's FLEET_EVENTS run end is
                       logged and the network has been quiet for 0.2 s
+  --idle-exit SEC     exit once the network has been silent this long after the
+                      first message (the world died; default 5, 0 = never)
   --flush-ms MS       flush the file this often (default 100)
   --help              this text
 
@@ -67,7 +69,7 @@ void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
 }
 
 int do_main(int argc, char** argv) {
-  fleet::transport::CliFlags flags({"lcm-url", "channel", "ready-file", "flush-ms"}, {"until-run-end", "help"});
+  fleet::transport::CliFlags flags({"lcm-url", "channel", "ready-file", "flush-ms", "idle-exit"}, {"until-run-end", "help"});
   flags.parse(argc, argv, true);
   if (flags.has("help")) {
     std::cout << kUsage;
@@ -100,11 +102,19 @@ int do_main(int argc, char** argv) {
   }
 
   const bool until_run_end = flags.has("until-run-end");
+  const int64_t idle_exit_us = static_cast<int64_t>(flags.get_double("idle-exit").value_or(5.0) * 1e6);
   int64_t next_flush_us = fleet::transport::monotonic_us() + flush_us;
+  int64_t last_message_us = 0;
   while (!fleet::transport::stop_requested() && !recorder.write_failed) {
     const int got = lcm_handle_timeout(lcm, recorder.run_end_seen ? 200 : 50);
     if (got == 0 && until_run_end && recorder.run_end_seen) break;  // quiet after the end
     if (got < 0) break;
+    const int64_t now = fleet::transport::monotonic_us();
+    if (got > 0) last_message_us = now;
+    if (idle_exit_us > 0 && last_message_us > 0 && now - last_message_us > idle_exit_us) {
+      std::fprintf(stderr, "fleet-logger: no message for %.1f s, closing %s\n", idle_exit_us * 1e-6, path.c_str());
+      break;
+    }
     if (fleet::transport::monotonic_us() >= next_flush_us) {
       std::fflush(recorder.log->f);
       next_flush_us = fleet::transport::monotonic_us() + flush_us;
