@@ -26,7 +26,7 @@ std::string scripted_agent_binary() { return std::string(FLEET_BINARY_DIR) + "/t
 FleetRun::FleetRun(const std::string& name, RunSpec spec) : spec_(std::move(spec)) {
   dir_ = fresh_dir(name);
   std::filesystem::create_directories(dir_ + "/logs");
-  url_ = unique_lcm_url();
+  url_ = spec_.lcm_url.empty() ? unique_lcm_url() : spec_.lcm_url;
   port_tag_ = url_.substr(0, url_.find('?'));
   std::ostringstream id;
   id << "t" << std::hex << getpid() << "x" << (std::hash<std::string>{}(url_) & 0xffff);
@@ -56,9 +56,12 @@ FleetRun::~FleetRun() {
 
 void FleetRun::start() {
   const std::string ready = dir_ + "/logs/logger.ready";
-  logger_ = std::make_unique<Child>(
-      std::vector<std::string>{logger_binary(), "--lcm-url", url_, "--ready-file", ready, "--until-run-end", log_path()},
-      dir_ + "/logs/logger.log");
+  std::vector<std::string> logger = spec_.world_prefix;
+  for (const std::string& a : {logger_binary(), std::string("--lcm-url"), url_, std::string("--ready-file"), ready,
+                               std::string("--until-run-end"), log_path()}) {
+    logger.push_back(a);
+  }
+  logger_ = std::make_unique<Child>(logger, dir_ + "/logs/logger.log");
   if (!wait_for_file(ready, 10.0)) throw std::runtime_error("fleet-logger did not come up for " + log_path());
   if (spec_.agents_first) {
     start_agents();
@@ -70,8 +73,12 @@ void FleetRun::start() {
 }
 
 void FleetRun::start_world() {
-  std::vector<std::string> argv{sim_binary(),  "--scenario", scenario_file(spec_.scenario), "--lcm-url", url_,
-                                "--run-id",    run_id_,      "--summary",  dir_ + "/summary.json"};
+  std::vector<std::string> argv = spec_.world_prefix;
+  for (const std::string& a : {sim_binary(), std::string("--scenario"), scenario_file(spec_.scenario),
+                               std::string("--lcm-url"), url_, std::string("--run-id"), run_id_,
+                               std::string("--summary"), dir_ + "/summary.json"}) {
+    argv.push_back(a);
+  }
   if (spec_.agents > 0) {
     argv.push_back("--agents");
     argv.push_back(std::to_string(spec_.agents));
@@ -82,7 +89,11 @@ void FleetRun::start_world() {
 
 std::vector<std::string> FleetRun::agent_command(int id) const {
   const std::string program = spec_.agent_program.empty() ? agent_binary() : spec_.agent_program;
-  std::vector<std::string> argv{program, "--id", std::to_string(id), "--lcm-url", url_, "--run-id", run_id_};
+  std::vector<std::string> argv = spec_.agent_prefix;
+  for (const std::string& a : {program, std::string("--id"), std::to_string(id), std::string("--lcm-url"), url_,
+                               std::string("--run-id"), run_id_}) {
+    argv.push_back(a);
+  }
   argv.insert(argv.end(), spec_.agent_args.begin(), spec_.agent_args.end());
   return argv;
 }

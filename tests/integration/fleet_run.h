@@ -26,6 +26,9 @@ struct RunSpec {
   std::vector<int> skip_agents;           // robot ids whose agent the test starts itself
   double timeout_s{240.0};
   std::string agent_program;              // empty: fleet-agent
+  std::string lcm_url;                    // empty: a private udpm port with ttl=0
+  std::vector<std::string> world_prefix;  // e.g. {"ip", "netns", "exec", "hostA"} for logger and world
+  std::vector<std::string> agent_prefix;  // the same for the agents
 };
 
 // A scenario file of the tests' own (tests/integration/scenarios/NAME.yaml).
