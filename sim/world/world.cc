@@ -178,6 +178,32 @@ World::World(const Scenario& scenario)
     dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot | kCatRay);
     robots_.push_back(r);
   }
+
+  // The grid reaches past the arena so robots pushed outside are still covered.
+  constexpr double kMargin = 20.0;
+  clearance_ = std::make_unique<ClearanceIndex>(0.5 * arena.size_x_m + kMargin, 0.5 * arena.size_y_m + kMargin, 4.0);
+  std::vector<OrientedRect> static_rects;
+  for (const BodySnapshot& b : statics_) {
+    static_rects.push_back({b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad});
+  }
+  clearance_->set_static(static_rects);
+  refresh_clearance_index();
+}
+
+void World::refresh_clearance_index() {
+  dynamic_rects_.clear();
+  dynamic_owners_.clear();
+  for (const Moving& m : moving_) {
+    const dReal* p = dBodyGetPosition(m.body);
+    dynamic_rects_.push_back({{p[0], p[1]}, m.half_extents_m.head<2>(), 0.0});
+    dynamic_owners_.push_back(-1);
+  }
+  for (const Robot& r : robots_) {
+    const dReal* p = dBodyGetPosition(r.body);
+    dynamic_rects_.push_back({{p[0], p[1]}, r.half_extents_m.head<2>(), yaw_of(r.body)});
+    dynamic_owners_.push_back(r.tag->id);
+  }
+  clearance_->set_dynamic(dynamic_rects_, dynamic_owners_);
 }
 
 World::~World() = default;
@@ -258,6 +284,7 @@ void World::step() {
     const dReal* w = dBodyGetAngularVel(r.body);
     dBodySetAngularVel(r.body, 0.0, 0.0, w[2]);
   }
+  refresh_clearance_index();
   sim_time_s_ += dt_s_;
 }
 
@@ -287,26 +314,10 @@ void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
   }
 }
 
-OrientedRect World::footprint(const BodySnapshot& body) const {
-  return {body.center_m.head<2>(), body.half_extents_m.head<2>(), body.yaw_rad};
-}
-
 double World::clearance_m(int robot_id) const {
-  std::vector<BodySnapshot> bodies;
-  snapshot(bodies);
   const Robot& self = robots_.at(static_cast<size_t>(robot_id));
   const RobotPose pose = robot_pose(robot_id);
-  const OrientedRect hull{pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad};
-  double best = std::numeric_limits<double>::infinity();
-  for (const BodySnapshot& body : bodies) {
-    if (body.tag.kind == BodyKind::kRobot && body.tag.id == robot_id) continue;
-    const OrientedRect other = footprint(body);
-    const double centre_gap = (other.center_m - hull.center_m).norm() - other.bounding_radius_m() -
-                              hull.bounding_radius_m();
-    if (centre_gap >= best) continue;
-    best = std::min(best, rect_distance_m(hull, other));
-  }
-  return best;
+  return clearance_->clearance_m({pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad}, robot_id);
 }
 
 void World::snapshot(std::vector<BodySnapshot>& bodies) const {

@@ -15,6 +15,7 @@
 
 #include "sim/scenario/scenario.h"
 #include "sim/world/body_tag.h"
+#include "sim/world/clearance_index.h"
 #include "sim/world/contact_tracker.h"
 #include "sim/world/moving_path.h"
 #include "sim/world/planar_geometry.h"
@@ -93,7 +94,7 @@ class World {
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void on_near(dxGeom* o1, dxGeom* o2);
   void add_static_box(const BoxSpec& box);
-  OrientedRect footprint(const BodySnapshot& body) const;
+  void refresh_clearance_index();
 
   Scenario scenario_;
   double dt_s_;
@@ -103,6 +104,9 @@ class World {
   std::vector<Robot> robots_;
   std::vector<Moving> moving_;
   std::vector<BodySnapshot> statics_;
+  std::unique_ptr<ClearanceIndex> clearance_;
+  std::vector<OrientedRect> dynamic_rects_;  // reused every step
+  std::vector<int> dynamic_owners_;
   ContactTracker contacts_;  // episodes end after 0.5 s apart at 60 Hz
   std::vector<Collision> collisions_;
 };
