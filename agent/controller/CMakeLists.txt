@@ -4,6 +4,7 @@ add_library(fleet_controller STATIC
   controller.cc
   controller_params.cc
   fleet_controller.cc
+  goal_geometry.cc
   ray_activation.cc
   rule_table.cc
   thesis_controller.cc

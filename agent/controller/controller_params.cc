@@ -104,6 +104,15 @@ const std::vector<Spec>& specs() {
           "fleet: leave the wall once this much closer to the goal than at entry"),
       num("follow_max_s", &P::follow_max_s, B::kPositive, "s",
           "fleet: give up one wall following episode after this long"),
+      num("goal_behind_margin_m", &P::goal_behind_margin_m, B::kNonNegative, "m",
+          "fleet: a static hit at the goal's distance minus this or beyond, along the goal "
+          "direction, does not stand between robot and goal"),
+      num("turn_room_m", &P::turn_room_m, B::kNonNegative, "m",
+          "fleet: turning on the spot needs robot_radius_m plus this free ahead"),
+      num("back_off_mps", &P::back_off_mps, B::kPositive, "m/s",
+          "fleet: backing speed when there is no room to turn on the spot"),
+      num("tight_turn_radps", &P::tight_turn_radps, B::kPositive, "rad/s",
+          "fleet: yaw rate of a Backward Move while there is no room to turn"),
   };
   return table;
 }

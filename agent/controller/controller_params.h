@@ -59,6 +59,12 @@ struct ControllerParams {
   double follow_kp{1.0};            // [1/(m s)] yaw rate per metre of wall distance error
   double leave_margin_m{1.0};       // leave the wall when this much closer than at entry
   double follow_max_s{60.0};        // give up wall following after this long
+  double goal_behind_margin_m{0.5};  // static hits this near the goal's distance or beyond
+                                     // it along the goal direction do not block the goal
+  double turn_room_m{0.3};           // turn on the spot only with this much more than
+                                     // robot_radius_m free ahead; back off first otherwise
+  double back_off_mps{0.3};          // speed of that back-off
+  double tight_turn_radps{0.3};      // yaw rate of a Backward Move without that room
 };
 
 struct ParamInfo {

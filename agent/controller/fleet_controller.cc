@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "agent/controller/control_math.h"
+#include "agent/controller/goal_geometry.h"
 #include "agent/controller/ray_activation.h"
 #include "agent/controller/rule_table.h"
 #include "agent/controller/thesis_controller.h"
@@ -27,14 +28,26 @@ FleetController::FleetController(const ControllerParams& params)
 Command fleet_goal_seeking(const ControllerParams& p, const Observation& o) {
   const double error_rad = heading_error_rad(o);
   const double cone_rad = p.drive_cone_deg * kDegToRad;
-  if (std::abs(error_rad) > cone_rad) return thesis_goal_seeking(p, o);
+  if (std::abs(error_rad) > cone_rad) {
+    Command command = thesis_goal_seeking(p, o);
+    // A square robot's corners sweep r around the centre: back off first when
+    // something ahead is nearer than that.
+    if (!room_to_turn(p, o)) {
+      command.forward_force_n = speed_force_n(-p.back_off_mps, o.forward_speed_mps,
+                                              command.linear_damping, p);
+    }
+    return command;
+  }
   Command command;
   command.behavior = Behavior::kGoalSeeking;
   command.linear_damping = p.damping_goal;
   command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
   const double braking_room_m = std::max(0.0, distance_to_goal_m(o) - p.goal_tolerance_m);
-  const double target_mps = std::min(p.v_max_mps * (1.0 - std::abs(error_rad) / cone_rad),
-                                     std::sqrt(2.0 * p.brake_decel_mps2 * braking_room_m));
+  // Brake for the goal and for whatever the front ray sees (a goal on a face).
+  const double free_m = std::max(0.0, front_clearance_m(p, o) - p.very_close_m);
+  const double target_mps = std::min({p.v_max_mps * (1.0 - std::abs(error_rad) / cone_rad),
+                                      std::sqrt(2.0 * p.brake_decel_mps2 * braking_room_m),
+                                      std::sqrt(2.0 * p.brake_decel_mps2 * free_m)});
   command.forward_force_n = speed_force_n(target_mps, o.forward_speed_mps, p.damping_goal, p);
   return command;
 }
@@ -111,8 +124,24 @@ Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dyna
   const double slow_mps = p.v_safe_mps * p.dynamic_slow_factor;
   const uint32_t right_blocked = (mask & ~dynamic) & (bit(kFrontRightLong) | bit(kRight));
 
+  const uint32_t both_short = bit(kFrontLeftShort) | bit(kFrontRightShort);
+  if ((mask & kLevel1Mask) == both_short && (dynamic & both_short) == 0) {
+    return squeeze_through(o);
+  }
   if (mask & kLevel1Mask) {
     Command command = thesis_avoidance(p, o, mask);
+    // A fast turn with a hit this close sweeps a corner into it: turn slowly
+    // until the back-off has made room.
+    if (!room_to_turn(p, o) && command.turn_force_n != 0.0) {
+      const double rate_radps = std::copysign(p.tight_turn_radps, command.turn_force_n);
+      command.turn_force_n = yaw_rate_turn_force_n(rate_radps, o.yaw_rate_radps, p);
+    }
+    // Nothing watches the back: reverse no faster than back_off_mps.
+    if (command.forward_force_n < 0.0) {
+      command.forward_force_n = std::max(
+          command.forward_force_n,
+          speed_force_n(-p.back_off_mps, o.forward_speed_mps, command.linear_damping, p));
+    }
     if ((mask & kLevel1Mask) == bit(kFront)) {
       double side = 1.0;  // the thesis always turns left
       if ((dynamic & bit(kFront)) && p.keep_right && !right_blocked) {
@@ -155,6 +184,27 @@ Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dyna
   return fleet_goal_seeking(p, o);
 }
 
+Command FleetController::squeeze_through(const Observation& o) const {
+  // Both short diagonals see something and the front is clear: a passage, not
+  // a wall ahead. Creep on towards its more open side instead of backing out
+  // blind (the thesis' Backward Move with F(0, -6k)).
+  const ControllerParams& p = params_;
+  // Room on each side, sideways from the centre: the side ray and the short
+  // diagonal projected; steer towards the middle of the passage.
+  const double left_m =
+      std::min(seen_m(o.rays[kLeft]), seen_m(o.rays[kFrontLeftShort]) * std::cos(kQuarterPi));
+  const double right_m =
+      std::min(seen_m(o.rays[kRight]), seen_m(o.rays[kFrontRightShort]) * std::cos(kQuarterPi));
+  const double rate_radps = clamp_abs(p.follow_kp * (left_m - right_m), 0.6);
+  Command command;
+  command.behavior = Behavior::kForwardMove;
+  command.linear_damping = p.damping_avoid;
+  command.turn_force_n = yaw_rate_turn_force_n(rate_radps, o.yaw_rate_radps, p);
+  command.forward_force_n =
+      speed_force_n(p.dynamic_slow_factor * p.v_safe_mps, o.forward_speed_mps, p.damping_avoid, p);
+  return command;
+}
+
 Command FleetController::follow_wall(const Observation& o) const {
   const ControllerParams& p = params_;
   const int s = follow_side_;
@@ -162,8 +212,14 @@ Command FleetController::follow_wall(const Observation& o) const {
   const RayReading& diag_long = o.rays[s > 0 ? kFrontLeftLong : kFrontRightLong];
   const RayReading& diag_short = o.rays[s > 0 ? kFrontLeftShort : kFrontRightShort];
   const RayReading& front = o.rays[kFront];
+  const RayReading& other_side = o.rays[s > 0 ? kRight : kLeft];
+  const RayReading& other_diag = o.rays[s > 0 ? kFrontRightLong : kFrontLeftLong];
 
   const double wall_m = std::min(seen_m(side), seen_m(diag_long) * std::cos(kQuarterPi));
+  // In a passage narrower than two follow distances keep to its middle, or
+  // the follower swings into the other side.
+  const double other_m = std::min(seen_m(other_side), seen_m(other_diag) * std::cos(kQuarterPi));
+  const double target_m = std::min(p.follow_distance_m, 0.5 * (wall_m + other_m));
   const bool blocked =
       (front.hit != HitKind::kNone &&
        front.range_m < p.follow_distance_m + p.robot_half_extent_m) ||
@@ -173,12 +229,12 @@ Command FleetController::follow_wall(const Observation& o) const {
   double speed = p.v_safe_mps;
   if (blocked) {
     rate = -s * max_rate;
-    speed = 0.0;
+    speed = room_to_turn(p, o) ? 0.0 : -p.back_off_mps;
   } else if (wall_m > 2.0 * p.follow_distance_m) {
     speed = 0.8 * p.v_safe_mps;
     rate = s * speed / p.follow_distance_m;  // round the corner
   } else {
-    rate = s * clamp_abs(p.follow_kp * (wall_m - p.follow_distance_m), max_rate);
+    rate = s * clamp_abs(p.follow_kp * (wall_m - target_m), max_rate);
   }
   Command command;
   command.behavior = Behavior::kFollowWall;
@@ -190,7 +246,9 @@ Command FleetController::follow_wall(const Observation& o) const {
 
 Command FleetController::step(const Observation& o) {
   check_observation(o);
-  const uint32_t mask = active_mask(thresholds_, o.rays);
+  // Static hits behind the goal do not count: the goal may touch a face.
+  const uint32_t mask =
+      active_mask(thresholds_, o.rays) & ~behind_goal_mask(o, params_.goal_behind_margin_m);
   const uint32_t dynamic = dynamic_mask(thresholds_, o.rays);
   const uint32_t static_mask = mask & ~dynamic;
   const double distance_m = distance_to_goal_m(o);

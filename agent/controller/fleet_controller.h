@@ -34,6 +34,7 @@ class FleetController : public Controller {
   void maybe_stop_following(const Observation& observation, double distance_m, uint32_t mask);
   Command seek(const Observation& observation, uint32_t mask, uint32_t dynamic);
   Command follow_wall(const Observation& observation) const;
+  Command squeeze_through(const Observation& observation) const;
   bool dynamic_ahead(const Observation& observation) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);

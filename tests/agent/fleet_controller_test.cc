@@ -61,7 +61,8 @@ TEST_F(AgentFleetControllerTest, CloseRobotAheadBacksOffToTheRight) {
   EXPECT_EQ(c.behavior, Behavior::kBackwardMove);
   EXPECT_GT(thesis.turn_force_n, 0.0);
   EXPECT_LT(c.turn_force_n, 0.0);
-  EXPECT_DOUBLE_EQ(c.forward_force_n, thesis.forward_force_n);
+  EXPECT_LT(c.forward_force_n, 0.0);
+  EXPECT_GE(c.forward_force_n, thesis.forward_force_n) << "backs off no faster than back_off_mps";
 }
 
 TEST_F(AgentFleetControllerTest, StaticFrontHitTurnsTowardsTheGoalSide) {
