@@ -1,7 +1,8 @@
 add_subdirectory(scenario)
 add_subdirectory(world)
 add_subdirectory(runner)
+add_subdirectory(bench)
 
 add_executable(fleet-sim main.cc)
-target_link_libraries(fleet-sim PRIVATE fleet_runner fleet_scenario)
+target_link_libraries(fleet-sim PRIVATE fleet_runner fleet_scenario fleet_bench nlohmann_json::nlohmann_json)
 fleet_warnings(fleet-sim)

@@ -1,13 +1,19 @@
 // fleet-sim: the world process. Parses flags, loads the scenario, hands both
 // to run_world_process (sim/runner/world_process.h), which does the rest.
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "lcmtypes/transport/cli_flags.h"
 #include "lcmtypes/transport/lcm_connection.h"
 #include "lcmtypes/transport/stop_flag.h"
+#include "sim/bench/bench_scenario.h"
+#include "sim/bench/world_alone.h"
 #include "sim/runner/world_process.h"
 #include "sim/scenario/scenario_parser.h"
 
@@ -16,6 +22,7 @@ namespace {
 constexpr const char* kUsage = R"(usage: fleet-sim --scenario FILE [flags]
        fleet-sim --scenario FILE [--agents N] [--seed S] --check
        fleet-sim --list-scenarios DIR
+       fleet-sim --bench --scenario FILE --agents N [--moving M] [--ticks T]
 
 The Fleet world process: an ODE world that publishes one FLEET_SENSORS_<id>
 message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
@@ -41,6 +48,11 @@ message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
   --status-interval SEC  status line period on stdout (default 0.5)
   --check                validate the scenario, print robots=N, start nothing
   --list-scenarios DIR   print name<TAB>description of every scenario in DIR
+  --bench                no LCM: step the world with the controllers in-process
+                         for --ticks ticks (default 600), then the same bodies
+                         and rays with a bare ODE loop; print one JSON line
+  --moving M             --bench: add M moving obstacles (default 20)
+  --ticks T              --bench: ticks to step (default 600)
   --help                 this text
 
 Exit codes: 0 run completed (all_reached or timeout), 1 aborted, 2 bad input.
@@ -66,12 +78,43 @@ int list_scenarios(const std::string& dir) {
   return status;
 }
 
+double peak_rss_mb() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+int run_bench(const fleet::sim::Scenario& arena, const fleet::transport::CliFlags& flags) {
+  const long long moving = flags.get_int("moving").value_or(20);
+  const long long ticks = flags.get_int("ticks").value_or(600);
+  if (moving < 0 || ticks < 1) throw fleet::transport::FlagError("--moving must be >= 0 and --ticks >= 1");
+  const fleet::sim::Scenario scenario =
+      fleet::sim::with_moving_obstacles(arena, static_cast<int>(moving), arena.seed);
+  const auto ours = fleet::sim::bench_world_alone(scenario, flags.get_or("controller", "fleet"), ticks);
+  const double world_rss_mb = peak_rss_mb();
+  const auto bare = fleet::sim::bench_bare_ode(scenario, ticks);
+  const double dt = scenario.stepping.dt_s;
+  nlohmann::ordered_json line = {
+      {"robots", ours.robots},
+      {"static_boxes", scenario.boxes.size()},
+      {"moving", scenario.moving.size()},
+      {"ticks", ticks},
+      {"ticks_per_s", ours.ticks_per_s()},
+      {"rtf", ours.ticks_per_s() * dt},
+      {"bare_ode_ticks_per_s", bare.ticks_per_s()},
+      {"overhead", ours.ticks_per_s() > 0.0 ? bare.ticks_per_s() / ours.ticks_per_s() : 0.0},
+      {"peak_rss_mb", world_rss_mb},
+  };
+  std::cout << line.dump() << std::endl;
+  return 0;
+}
+
 int do_main(int argc, char** argv) {
   fleet::transport::CliFlags flags(
       {"scenario", "agents", "seed", "mode", "max-time", "lcm-url", "run-id", "controller", "summary",
        "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "rejoin-timeout", "command-timeout", "status-interval",
-       "list-scenarios"},
-      {"check", "help"});
+       "list-scenarios", "moving", "ticks"},
+      {"check", "help", "bench"});
   flags.parse(argc, argv);
   if (flags.has("help")) {
     std::cout << kUsage;
@@ -95,6 +138,7 @@ int do_main(int argc, char** argv) {
     if (*t <= 0.0) throw fleet::transport::FlagError("--max-time must be > 0");
     scenario.stepping.max_time_s = *t;
   }
+  if (flags.has("bench")) return run_bench(scenario, flags);
   if (flags.has("check")) {
     std::printf("robots=%zu\n", scenario.robots.size());
     return 0;

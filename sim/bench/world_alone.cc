@@ -1,0 +1,168 @@
+#include "sim/bench/world_alone.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "agent/controller/controller.h"
+#include "sim/world/robot_metrics.h"
+#include "sim/world/world.h"
+
+namespace fleet::sim {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks) {
+  World world(scenario);
+  const int n = world.robot_count();
+  agent::ControllerParams params;
+  params.control_dt_s = world.dt_s();
+  std::vector<std::unique_ptr<agent::Controller>> controllers;
+  std::vector<RobotMetrics> metrics;
+  for (int i = 0; i < n; ++i) {
+    controllers.push_back(agent::make_controller(controller, params));
+    metrics.emplace_back(scenario.robots[static_cast<size_t>(i)].start_m, scenario.robots[static_cast<size_t>(i)].goal_m,
+                         StuckRule{});
+  }
+  std::vector<RayHit> hits;
+  agent::Observation obs;
+  const auto start = std::chrono::steady_clock::now();
+  for (int64_t t = 0; t < ticks; ++t) {
+    for (int i = 0; i < n; ++i) {
+      const RobotPose pose = world.robot_pose(i);
+      world.cast_rays(i, hits);
+      const double c = std::cos(pose.yaw_rad);
+      const double s = std::sin(pose.yaw_rad);
+      obs.x_m = pose.position_m.x();
+      obs.y_m = pose.position_m.y();
+      obs.yaw_rad = pose.yaw_rad;
+      obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
+      obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
+      obs.yaw_rate_radps = pose.yaw_rate_radps;
+      obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
+      obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
+      obs.rays.resize(hits.size());
+      for (size_t k = 0; k < hits.size(); ++k) {
+        obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
+                       hits[k].hit ? static_cast<agent::HitKind>(hits[k].what.kind) : agent::HitKind::kNone};
+      }
+      const agent::Command cmd = controllers[static_cast<size_t>(i)]->step(obs);
+      world.set_robot_input(i, {cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping});
+    }
+    world.step();
+    for (const Collision& col : world.collisions()) metrics[static_cast<size_t>(col.robot_id)].on_collision(col.other.kind);
+    for (int i = 0; i < n; ++i) {
+      metrics[static_cast<size_t>(i)].on_moved(world.robot_pose(i).position_m, world.sim_time_s());
+      metrics[static_cast<size_t>(i)].on_clearance(world.clearance_m(i));
+    }
+  }
+  return {n, ticks, seconds_since(start)};
+}
+
+namespace {
+
+struct BareRay {
+  dGeomID ray;
+  dGeomID self;
+  double best;
+};
+
+void bare_ray_callback(void* data, dGeomID o1, dGeomID o2) {
+  auto* q = static_cast<BareRay*>(data);
+  const dGeomID other = o1 == q->ray ? o2 : o1;
+  if (other == q->self) return;
+  dContactGeom contact;
+  if (dCollide(q->ray, other, 1, &contact, sizeof(dContactGeom)) > 0 && contact.depth < q->best) q->best = contact.depth;
+}
+
+struct BareWorld {
+  dWorldID world;
+  dJointGroupID contacts;
+};
+
+void bare_near_callback(void* data, dGeomID o1, dGeomID o2) {
+  auto* w = static_cast<BareWorld*>(data);
+  dBodyID b1 = dGeomGetBody(o1);
+  dBodyID b2 = dGeomGetBody(o2);
+  if (b1 == nullptr && b2 == nullptr) return;
+  dContact contact[4];
+  const int n = dCollide(o1, o2, 4, &contact[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    contact[i].surface.mode = dContactApprox1;
+    contact[i].surface.mu = 0.3;
+    dJointAttach(dJointCreateContact(w->world, w->contacts, &contact[i]), b1, b2);
+  }
+}
+
+}  // namespace
+
+BenchResult bench_bare_ode(const Scenario& scenario, int64_t ticks) {
+  dInitODE2(0);
+  BareWorld w{dWorldCreate(), dJointGroupCreate(0)};
+  dSpaceID space = dHashSpaceCreate(nullptr);
+  dHashSpaceSetLevels(space, -1, 9);
+  for (const BoxSpec& b : scenario.boxes) {
+    dGeomID g = dCreateBox(space, 2 * b.half_extents_m.x(), 2 * b.half_extents_m.y(), 2 * b.half_extents_m.z());
+    dGeomSetPosition(g, b.center_m.x(), b.center_m.y(), b.center_m.z());
+  }
+  std::vector<dBodyID> moving;
+  for (const MovingObstacleSpec& m : scenario.moving) {
+    dBodyID body = dBodyCreate(w.world);
+    dBodySetKinematic(body);
+    const Eigen::Vector2d p = m.waypoints_m.empty() ? Eigen::Vector2d::Zero() : m.waypoints_m.front();
+    dBodySetPosition(body, p.x(), p.y(), m.half_extents_m.z());
+    dBodySetLinearVel(body, m.speed_mps, 0.0, 0.0);
+    dGeomID g = dCreateBox(space, 2 * m.half_extents_m.x(), 2 * m.half_extents_m.y(), 2 * m.half_extents_m.z());
+    dGeomSetBody(g, body);
+    moving.push_back(body);
+  }
+  std::vector<dBodyID> robots;
+  std::vector<dGeomID> robot_geoms;
+  const Eigen::Vector3d h = scenario.robot_body.half_extents_m;
+  for (const RobotSpec& r : scenario.robots) {
+    dBodyID body = dBodyCreate(w.world);
+    dMass mass;
+    dMassSetBoxTotal(&mass, scenario.robot_body.mass_kg, 2 * h.x(), 2 * h.y(), 2 * h.z());
+    dBodySetMass(body, &mass);
+    dBodySetGravityMode(body, 0);
+    dBodySetPosition(body, r.start_m.x(), r.start_m.y(), h.z());
+    dGeomID g = dCreateBox(space, 2 * h.x(), 2 * h.y(), 2 * h.z());
+    dGeomSetBody(g, body);
+    robots.push_back(body);
+    robot_geoms.push_back(g);
+  }
+  dGeomID ray = dCreateRay(nullptr, 1.0);
+  const auto start = std::chrono::steady_clock::now();
+  for (int64_t t = 0; t < ticks; ++t) {
+    for (size_t i = 0; i < robots.size(); ++i) {
+      const dReal* p = dBodyGetPosition(robots[i]);
+      for (const RaySpec& spec : scenario.sensors.rays) {
+        BareRay q{ray, robot_geoms[i], spec.max_range_m};
+        dGeomRaySetLength(ray, spec.max_range_m);
+        dGeomRaySet(ray, p[0], p[1], scenario.sensors.height_m, std::cos(spec.angle_rad), std::sin(spec.angle_rad), 0.0);
+        dSpaceCollide2(ray, reinterpret_cast<dGeomID>(space), &q, &bare_ray_callback);
+      }
+      dBodyAddRelForce(robots[i], 5.0, 0.0, 0.0);
+    }
+    dSpaceCollide(space, &w, &bare_near_callback);
+    dWorldQuickStep(w.world, scenario.stepping.dt_s);
+    dJointGroupEmpty(w.contacts);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  dGeomDestroy(ray);
+  dSpaceDestroy(space);
+  dJointGroupDestroy(w.contacts);
+  dWorldDestroy(w.world);
+  dCloseODE();
+  return {static_cast<int>(robots.size()), ticks, wall};
+}
+
+}  // namespace fleet::sim

@@ -1,0 +1,25 @@
+// Benchmarks of the world without LCM: our World with the agent library's
+// controllers called in-process, and a bare ODE loop over the same bodies and
+// rays with nothing of ours, as the baseline of the same run.
+#pragma once
+
+#include <string>
+
+#include "sim/scenario/scenario.h"
+
+namespace fleet::sim {
+
+struct BenchResult {
+  int robots{};
+  int64_t ticks{};
+  double wall_s{};
+  double ticks_per_s() const { return wall_s > 0.0 ? ticks / wall_s : 0.0; }
+};
+
+// Sense -> controller -> apply -> step -> metrics, as fleet-sim does per tick.
+BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks);
+
+// The same boxes, robots and rays stepped by raw ODE calls (constant forces).
+BenchResult bench_bare_ode(const Scenario& scenario, int64_t ticks);
+
+}  // namespace fleet::sim
