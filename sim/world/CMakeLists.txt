@@ -1,6 +1,6 @@
 # The ODE world and the pure pieces it is made of.
 add_library(fleet_world STATIC
-  clearance_index.cc
+  body_grid.cc
   contact_tracker.cc
   moving_path.cc
   planar_geometry.cc

@@ -31,24 +31,20 @@ void set_yaw(dBodyID body, double yaw_rad) {
   dBodySetQuaternion(body, q);
 }
 
-struct RayQuery {
-  const BodyTag* self{};
-  dGeomID ray{};
-  RayHit* best{};
-};
-
-void ray_callback(void* data, dGeomID o1, dGeomID o2) {
-  auto* query = static_cast<RayQuery*>(data);
-  const dGeomID other = o1 == query->ray ? o2 : o1;
-  const auto* tag = static_cast<const BodyTag*>(dGeomGetData(other));
-  if (tag == nullptr || tag == query->self) return;
+// Distance along `ray` to `geom`, if it hits.
+bool ray_hits(dGeomID ray, dGeomID geom, double* distance_m) {
   dContactGeom contact;
-  if (dCollide(query->ray, other, 1, &contact, sizeof(dContactGeom)) > 0 &&
-      contact.depth < query->best->range_m) {
-    query->best->range_m = contact.depth;
-    query->best->hit = true;
-    query->best->what = *tag;
-  }
+  if (dCollide(ray, geom, 1, &contact, sizeof(dContactGeom)) == 0) return false;
+  *distance_m = contact.depth;
+  return true;
+}
+
+// The floor-plane box a geom's AABB covers.
+void planar_aabb(dGeomID geom, Eigen::Vector2d* min_m, Eigen::Vector2d* max_m) {
+  dReal aabb[6];
+  dGeomGetAABB(geom, aabb);
+  *min_m = {aabb[0], aabb[2]};
+  *max_m = {aabb[1], aabb[3]};
 }
 
 }  // namespace
@@ -68,6 +64,7 @@ struct World::Ode {
     dGeomRaySetClosestHit(ray, 1);
   }
   ~Ode() {
+    for (dGeomID geom : loose_geoms) dGeomDestroy(geom);
     dGeomDestroy(ray);
     dJointGroupDestroy(contacts);
     dSpaceDestroy(space);  // destroys the geoms it holds
@@ -81,6 +78,7 @@ struct World::Ode {
   dSpaceID space{};
   dJointGroupID contacts{};
   dGeomID ray{};
+  std::vector<dGeomID> loose_geoms;  // in no space: the floor and the static boxes
 };
 
 struct World::Robot {
@@ -114,10 +112,12 @@ World::World(const Scenario& scenario)
   tags_.reserve(1 + scenario.boxes.size() + wall_count + scenario.moving.size() + scenario.robots.size());
 
   tags_.push_back({BodyKind::kGround, 0});
-  dGeomID ground = dCreatePlane(ode_->space, 0.0, 0.0, 1.0, 0.0);
+  // The floor: robots are held on it (see step()), so it takes part in no collision test.
+  dGeomID ground = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
   dGeomSetData(ground, &tags_.back());
   dGeomSetCategoryBits(ground, kCatGround);
-  dGeomSetCollideBits(ground, 0);  // robots are held on the floor, nothing rests on it
+  dGeomSetCollideBits(ground, 0);
+  ode_->loose_geoms.push_back(ground);
 
   for (const BoxSpec& box : scenario.boxes) add_static_box(box);
   if (arena.walls) {
@@ -148,6 +148,7 @@ World::World(const Scenario& scenario)
     dGeomSetData(m.geom, &tags_.back());
     dGeomSetCategoryBits(m.geom, kCatMoving);
     dGeomSetCollideBits(m.geom, kCatRobot | kCatRay);
+    dynamic_geoms_.push_back(m.geom);
     moving_.push_back(std::move(m));
   }
 
@@ -176,21 +177,22 @@ World::World(const Scenario& scenario)
     dGeomSetData(r.geom, &tags_.back());
     dGeomSetCategoryBits(r.geom, kCatRobot);
     dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot | kCatRay);
+    dynamic_geoms_.push_back(r.geom);
     robots_.push_back(r);
   }
 
   // The grid reaches past the arena so robots pushed outside are still covered.
   constexpr double kMargin = 20.0;
-  clearance_ = std::make_unique<ClearanceIndex>(0.5 * arena.size_x_m + kMargin, 0.5 * arena.size_y_m + kMargin, 4.0);
+  grid_ = std::make_unique<BodyGrid>(0.5 * arena.size_x_m + kMargin, 0.5 * arena.size_y_m + kMargin, 4.0);
   std::vector<OrientedRect> static_rects;
   for (const BodySnapshot& b : statics_) {
     static_rects.push_back({b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad});
   }
-  clearance_->set_static(static_rects);
-  refresh_clearance_index();
+  grid_->set_static(static_rects);
+  refresh_body_grid();
 }
 
-void World::refresh_clearance_index() {
+void World::refresh_body_grid() {
   dynamic_rects_.clear();
   dynamic_owners_.clear();
   for (const Moving& m : moving_) {
@@ -203,7 +205,7 @@ void World::refresh_clearance_index() {
     dynamic_rects_.push_back({{p[0], p[1]}, r.half_extents_m.head<2>(), yaw_of(r.body)});
     dynamic_owners_.push_back(r.tag->id);
   }
-  clearance_->set_dynamic(dynamic_rects_, dynamic_owners_);
+  grid_->set_dynamic(dynamic_rects_, dynamic_owners_);
 }
 
 World::~World() = default;
@@ -212,8 +214,10 @@ int World::robot_count() const { return static_cast<int>(robots_.size()); }
 
 void World::add_static_box(const BoxSpec& box) {
   tags_.push_back({BodyKind::kStatic, static_cast<int>(statics_.size())});
-  dGeomID geom = dCreateBox(ode_->space, 2 * box.half_extents_m.x(), 2 * box.half_extents_m.y(),
+  dGeomID geom = dCreateBox(nullptr, 2 * box.half_extents_m.x(), 2 * box.half_extents_m.y(),
                             2 * box.half_extents_m.z());
+  ode_->loose_geoms.push_back(geom);
+  static_geoms_.push_back(geom);
   dGeomSetPosition(geom, box.center_m.x(), box.center_m.y(), box.center_m.z());
   dMatrix3 rotation;
   dRFromAxisAndAngle(rotation, 0.0, 0.0, 1.0, box.yaw_rad);
@@ -270,6 +274,13 @@ void World::step() {
   }
   contacts_.begin_tick();
   dSpaceCollide(ode_->space, this, reinterpret_cast<dNearCallback*>(&World::near_callback));
+  for (const Robot& r : robots_) {
+    Eigen::Vector2d lo;
+    Eigen::Vector2d hi;
+    planar_aabb(r.geom, &lo, &hi);
+    grid_->candidates(lo, hi, near_statics_, near_dynamics_);
+    for (int i : near_statics_) on_near(r.geom, static_geoms_[static_cast<size_t>(i)]);
+  }
   collisions_ = contacts_.end_tick();
   dWorldQuickStep(ode_->world, dt_s_);
   dJointGroupEmpty(ode_->contacts);
@@ -284,7 +295,7 @@ void World::step() {
     const dReal* w = dBodyGetAngularVel(r.body);
     dBodySetAngularVel(r.body, 0.0, 0.0, w[2]);
   }
-  refresh_clearance_index();
+  refresh_body_grid();
   sim_time_s_ += dt_s_;
 }
 
@@ -305,19 +316,35 @@ void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
   const double z = scenario_.sensors.height_m;
   for (size_t i = 0; i < rays.size(); ++i) {
     const double a = yaw + rays[i].angle_rad;
+    const double reach = rays[i].max_range_m;
+    const Eigen::Vector2d from(p[0], p[1]);
+    const Eigen::Vector2d to = from + reach * Eigen::Vector2d(std::cos(a), std::sin(a));
     RayHit& best = hits[i];
-    best = {rays[i].max_range_m, false, {}};
-    dGeomRaySetLength(ode_->ray, rays[i].max_range_m);
+    best = {reach, false, {}};
+    dGeomRaySetLength(ode_->ray, reach);
     dGeomRaySet(ode_->ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
-    RayQuery query{r.tag, ode_->ray, &best};
-    dSpaceCollide2(ode_->ray, reinterpret_cast<dGeomID>(ode_->space), &query, &ray_callback);
+    grid_->candidates(from.cwiseMin(to), from.cwiseMax(to), near_statics_, near_dynamics_);
+    double distance_m = 0.0;
+    for (int k : near_statics_) {
+      const dGeomID geom = static_geoms_[static_cast<size_t>(k)];
+      if (ray_hits(ode_->ray, geom, &distance_m) && distance_m < best.range_m) {
+        best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
+      }
+    }
+    for (int k : near_dynamics_) {
+      const dGeomID geom = dynamic_geoms_[static_cast<size_t>(k)];
+      if (geom == r.geom) continue;  // a robot's rays never hit itself
+      if (ray_hits(ode_->ray, geom, &distance_m) && distance_m < best.range_m) {
+        best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
+      }
+    }
   }
 }
 
 double World::clearance_m(int robot_id) const {
   const Robot& self = robots_.at(static_cast<size_t>(robot_id));
   const RobotPose pose = robot_pose(robot_id);
-  return clearance_->clearance_m({pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad}, robot_id);
+  return grid_->clearance_m({pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad}, robot_id);
 }
 
 void World::snapshot(std::vector<BodySnapshot>& bodies) const {

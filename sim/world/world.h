@@ -4,8 +4,14 @@
 //
 // One step (fixed order, what makes runs reproducible):
 //   move kinematic obstacles -> apply robot forces in id order -> collide
-//   -> quick step -> clear contacts -> hold robots upright on the floor.
+//   -> quick step -> clear contacts -> hold robots upright on the floor
+//   -> file the moved bodies in the grid.
 // Sensing (cast_rays) and clearance are queries between steps.
+//
+// Broad phase: robots and moving obstacles live in an ODE hash space (their
+// contacts with each other); static boxes are in no space but in a BodyGrid,
+// which also finds the candidates of every ray and every robot-static contact,
+// so the cost of a ray does not grow with the number of bodies.
 #pragma once
 
 #include <memory>
@@ -15,7 +21,7 @@
 
 #include "sim/scenario/scenario.h"
 #include "sim/world/body_tag.h"
-#include "sim/world/clearance_index.h"
+#include "sim/world/body_grid.h"
 #include "sim/world/contact_tracker.h"
 #include "sim/world/moving_path.h"
 #include "sim/world/planar_geometry.h"
@@ -94,7 +100,7 @@ class World {
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void on_near(dxGeom* o1, dxGeom* o2);
   void add_static_box(const BoxSpec& box);
-  void refresh_clearance_index();
+  void refresh_body_grid();
 
   Scenario scenario_;
   double dt_s_;
@@ -104,9 +110,13 @@ class World {
   std::vector<Robot> robots_;
   std::vector<Moving> moving_;
   std::vector<BodySnapshot> statics_;
-  std::unique_ptr<ClearanceIndex> clearance_;
+  std::vector<dxGeom*> static_geoms_;   // grid static index -> geom
+  std::vector<dxGeom*> dynamic_geoms_;  // grid dynamic index -> geom: moving obstacles, then robots
+  std::unique_ptr<BodyGrid> grid_;
   std::vector<OrientedRect> dynamic_rects_;  // reused every step
   std::vector<int> dynamic_owners_;
+  std::vector<int> near_statics_;            // query scratch, reused
+  std::vector<int> near_dynamics_;
   ContactTracker contacts_;  // episodes end after 0.5 s apart at 60 Hz
   std::vector<Collision> collisions_;
 };

@@ -1,7 +1,9 @@
-// A uniform grid over the floor for min_clearance_m: the exact distance from a
-// robot's hull to the nearest other body without testing every body. Static
-// footprints are filed once, moving ones every tick; a query widens ring by
-// ring and stops once no unvisited body can be closer than the best so far.
+// A uniform grid over the floor holding every body's footprint: static ones
+// filed once, moving ones every tick. It answers the world's two spatial
+// questions without testing every body: which bodies may a ray or a robot
+// touch (candidates), and how far is the nearest other body from a robot's
+// hull (min_clearance_m: the query widens ring by ring and stops once no
+// unvisited body can be closer than the best so far).
 #pragma once
 
 #include <vector>
@@ -10,10 +12,10 @@
 
 namespace fleet::sim {
 
-class ClearanceIndex {
+class BodyGrid {
  public:
   // The grid covers [-half_x, half_x] x [-half_y, half_y]; bodies outside are filed in the border cells.
-  ClearanceIndex(double half_x_m, double half_y_m, double cell_m);
+  BodyGrid(double half_x_m, double half_y_m, double cell_m);
 
   void set_static(const std::vector<OrientedRect>& rects);
   // Moving bodies of this tick; `owner[i]` identifies rect i (a query skips its own).
@@ -22,6 +24,11 @@ class ClearanceIndex {
   // Distance from `hull` to the nearest static or dynamic rect other than the
   // dynamic one owned by `self`; infinity when there is none.
   double clearance_m(const OrientedRect& hull, int self) const;
+
+  // Indices of the static and dynamic rects filed in the cells that the box
+  // [min, max] overlaps, each once; the vectors are cleared first.
+  void candidates(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, std::vector<int>& statics,
+                  std::vector<int>& dynamics) const;
 
  private:
   struct Cell {

@@ -1,4 +1,4 @@
-#include "sim/world/clearance_index.h"
+#include "sim/world/body_grid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 namespace fleet::sim {
 
-ClearanceIndex::ClearanceIndex(double half_x_m, double half_y_m, double cell_m)
+BodyGrid::BodyGrid(double half_x_m, double half_y_m, double cell_m)
     : half_x_m_(half_x_m),
       half_y_m_(half_y_m),
       cell_m_(cell_m),
@@ -14,16 +14,16 @@ ClearanceIndex::ClearanceIndex(double half_x_m, double half_y_m, double cell_m)
       ny_(std::max(1, static_cast<int>(std::ceil(2.0 * half_y_m / cell_m)))),
       cells_(static_cast<size_t>(nx_) * static_cast<size_t>(ny_)) {}
 
-int ClearanceIndex::cell_x(double x_m) const {
+int BodyGrid::cell_x(double x_m) const {
   return std::clamp(static_cast<int>(std::floor((x_m + half_x_m_) / cell_m_)), 0, nx_ - 1);
 }
 
-int ClearanceIndex::cell_y(double y_m) const {
+int BodyGrid::cell_y(double y_m) const {
   return std::clamp(static_cast<int>(std::floor((y_m + half_y_m_) / cell_m_)), 0, ny_ - 1);
 }
 
 template <class Visit>
-void ClearanceIndex::for_cells_of(const OrientedRect& rect, Visit visit) {
+void BodyGrid::for_cells_of(const OrientedRect& rect, Visit visit) {
   double min_x = std::numeric_limits<double>::infinity();
   double min_y = min_x;
   double max_x = -min_x;
@@ -39,7 +39,7 @@ void ClearanceIndex::for_cells_of(const OrientedRect& rect, Visit visit) {
   }
 }
 
-void ClearanceIndex::set_static(const std::vector<OrientedRect>& rects) {
+void BodyGrid::set_static(const std::vector<OrientedRect>& rects) {
   statics_ = rects;
   for (Cell& cell : cells_) cell.statics.clear();
   for (size_t i = 0; i < statics_.size(); ++i) {
@@ -48,7 +48,7 @@ void ClearanceIndex::set_static(const std::vector<OrientedRect>& rects) {
   seen_static_.assign(statics_.size(), 0);
 }
 
-void ClearanceIndex::set_dynamic(const std::vector<OrientedRect>& rects, const std::vector<int>& owner) {
+void BodyGrid::set_dynamic(const std::vector<OrientedRect>& rects, const std::vector<int>& owner) {
   dynamics_ = rects;
   owners_ = owner;
   for (Cell& cell : cells_) cell.dynamics.clear();
@@ -58,7 +58,7 @@ void ClearanceIndex::set_dynamic(const std::vector<OrientedRect>& rects, const s
   seen_dynamic_.resize(dynamics_.size(), 0);
 }
 
-double ClearanceIndex::clearance_m(const OrientedRect& hull, int self) const {
+double BodyGrid::clearance_m(const OrientedRect& hull, int self) const {
   ++stamp_;
   double best = std::numeric_limits<double>::infinity();
   const int cx = cell_x(hull.center_m.x());
@@ -91,6 +91,28 @@ double ClearanceIndex::clearance_m(const OrientedRect& hull, int self) const {
     }
   }
   return best;
+}
+
+void BodyGrid::candidates(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m, std::vector<int>& statics,
+                          std::vector<int>& dynamics) const {
+  ++stamp_;
+  statics.clear();
+  dynamics.clear();
+  for (int y = cell_y(min_m.y()); y <= cell_y(max_m.y()); ++y) {
+    for (int x = cell_x(min_m.x()); x <= cell_x(max_m.x()); ++x) {
+      const Cell& cell = cells_[static_cast<size_t>(y * nx_ + x)];
+      for (int i : cell.statics) {
+        if (seen_static_[static_cast<size_t>(i)] == stamp_) continue;
+        seen_static_[static_cast<size_t>(i)] = stamp_;
+        statics.push_back(i);
+      }
+      for (int i : cell.dynamics) {
+        if (seen_dynamic_[static_cast<size_t>(i)] == stamp_) continue;
+        seen_dynamic_[static_cast<size_t>(i)] = stamp_;
+        dynamics.push_back(i);
+      }
+    }
+  }
 }
 
 }  // namespace fleet::sim

@@ -1,4 +1,4 @@
-#include "sim/world/clearance_index.h"
+#include "sim/world/body_grid.h"
 
 #include <limits>
 #include <random>
@@ -8,7 +8,7 @@
 namespace fleet::sim {
 namespace {
 
-TEST(ClearanceIndex, EqualsBruteForceOverRandomScenes) {
+TEST(BodyGrid, EqualsBruteForceOverRandomScenes) {
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> pos(-50.0, 50.0);
   std::uniform_real_distribution<double> size(0.3, 6.0);
@@ -22,7 +22,7 @@ TEST(ClearanceIndex, EqualsBruteForceOverRandomScenes) {
       dynamics.push_back({{pos(random), pos(random)}, {1.0, 1.0}, yaw(random)});
       owners.push_back(i);
     }
-    ClearanceIndex dut(60.0, 60.0, 4.0);
+    BodyGrid dut(60.0, 60.0, 4.0);
     dut.set_static(statics);
     dut.set_dynamic(dynamics, owners);
     for (int self = 0; self < 30; ++self) {
@@ -36,8 +36,8 @@ TEST(ClearanceIndex, EqualsBruteForceOverRandomScenes) {
   }
 }
 
-TEST(ClearanceIndex, NothingElseIsInfinity) {
-  ClearanceIndex dut(10.0, 10.0, 4.0);
+TEST(BodyGrid, NothingElseIsInfinity) {
+  BodyGrid dut(10.0, 10.0, 4.0);
   dut.set_static({});
   dut.set_dynamic({{{0.0, 0.0}, {1.0, 1.0}, 0.0}}, {0});
   EXPECT_EQ(dut.clearance_m({{0.0, 0.0}, {1.0, 1.0}, 0.0}, 0), std::numeric_limits<double>::infinity());
