@@ -1,0 +1,1 @@
+"""Helpers of tools/fleet, the one entry point of the Fleet simulator (standard library only)."""

@@ -1,0 +1,550 @@
+"""`tools/fleet run`: validate, start logger + world + agents, watch, tear down, report.
+
+Pipeline: fleet-sim --check -> fleet-logger (ready file) -> fleet-sim + fleet-agent x N (own
+process groups, logs in DIR/logs) -> status line -> world exits -> agents exit on its STOP -> the
+logger exits once the run's end is logged -> fleet-logcheck verdict into summary.json -> result
+table from DIR/summary.json -> optional fleet-render.
+
+The recorder is fleet-logger, not lcm-logger: lcm-logger 1.3.1 keeps LCM's default queue of 30
+messages and drops messages when a lockstep world bursts (docs/reliability.md).
+"""
+
+import collections
+import json
+import os
+import selectors
+import shlex
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+
+from . import lcm_util
+from .display import StatusLine
+from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
+from .procs import Supervisor, signal_name
+from .summary import format_summary, load_summary
+
+LOGGER_READY_TIMEOUT_S = 10.0
+AGENT_EXIT_GRACE_S = 5.0  # agents leave by themselves on the world's STOP
+LOGGER_EXIT_GRACE_S = 10.0  # the logger leaves by itself once the run's end is logged
+STOP_GRACE_S = 5.0  # per SIGINT step of a teardown
+DEFAULT_MAX_TIME_S = 600.0  # when neither --max-time nor fleet-sim --check tells
+CHECK_TIMEOUT_S = 120.0
+_POLL_S = 0.1
+_NOTEWORTHY = ("error", "warn", "abort", "lost", "refuse", "fail")
+
+
+def say(message, stream=None):
+    print(f"run: {message}", file=stream or sys.stdout, flush=True)
+
+
+def parse_check_output(text):
+    """key=value tokens of `fleet-sim --check` (robots=N at least) as a dict of strings."""
+    info = {}
+    for token in text.split():
+        key, sep, value = token.partition("=")
+        if sep:
+            info[key] = value
+    return info
+
+
+def check_scenario(sim_exe, scenario_file, agents, seed):
+    """Runs fleet-sim --check; returns (robot count, info dict) or raises FleetError (exit 2 for
+    bad input, with the world's own one-line error)."""
+    argv = [sim_exe, "--scenario", str(scenario_file)]
+    if agents is not None:
+        argv += ["--agents", str(agents)]
+    if seed is not None:
+        argv += ["--seed", str(seed)]
+    argv.append("--check")
+    try:
+        result = subprocess.run(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, errors="replace",
+                                timeout=CHECK_TIMEOUT_S, check=False)
+    except subprocess.TimeoutExpired:
+        raise FleetError(f"fleet-sim --check did not answer within {CHECK_TIMEOUT_S:.0f} s")
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    error = lines[-1] if lines else f"fleet-sim --check failed (exit {result.returncode})"
+    if result.returncode == EXIT_USAGE:
+        raise FleetError(error, EXIT_USAGE)
+    if result.returncode != 0:
+        raise FleetError(f"fleet-sim --check failed (exit {result.returncode}): {error}")
+    info = parse_check_output(result.stdout)
+    try:
+        robots = int(info["robots"])
+    except (KeyError, ValueError):
+        raise FleetError("fleet-sim --check printed no robots=N "
+                         f"(stdout: {result.stdout.strip()[:200]!r})") from None
+    if robots < 1:
+        raise FleetError(f"scenario {scenario_file} has no robots", EXIT_USAGE)
+    return robots, info
+
+
+def default_out_dir(runs_dir, scenario_name, now=None):
+    """runs/<scenario>-<YYYYmmdd-HHMMSS>, with -2, -3 ... when taken."""
+    stamp = (now or datetime.now()).strftime("%Y%m%d-%H%M%S")
+    candidate = Path(runs_dir) / f"{scenario_name}-{stamp}"
+    suffix = 2
+    while candidate.exists():
+        candidate = Path(runs_dir) / f"{scenario_name}-{stamp}-{suffix}"
+        suffix += 1
+    return candidate
+
+
+def prepare_out_dir(out_dir):
+    """Creates DIR and DIR/logs; removes outputs of an earlier run there so none is mistaken for
+    this run's."""
+    try:
+        (out_dir / "logs").mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise FleetError(f"cannot create output directory {out_dir}: {error.strerror}",
+                         EXIT_USAGE) from None
+    for name in ("summary.json", "run.lcmlog", "video.mp4", "paths.png"):
+        try:
+            (out_dir / name).unlink()
+        except FileNotFoundError:
+            pass
+
+
+def validate_args(args):
+    if args.agents_only and args.world_only:
+        raise FleetError("--agents-only and --world-only exclude each other", EXIT_USAGE)
+    if args.agents_only and not args.lcm_url:
+        raise FleetError("--agents-only needs the world's --lcm-url (printed by --world-only)",
+                         EXIT_USAGE)
+    if args.agents_only and args.video:
+        raise FleetError("--video needs the log: use it with the world, not --agents-only",
+                         EXIT_USAGE)
+    if args.lcm_url:
+        try:
+            lcm_util.check_lcm_url(args.lcm_url)
+        except ValueError as error:
+            raise FleetError(str(error), EXIT_USAGE) from None
+    for param in args.param:
+        name, sep, value = param.partition("=")
+        if not sep or not name or not value:
+            raise FleetError(f"--param '{param}': expected NAME=VALUE", EXIT_USAGE)
+
+
+def tail(path, count=5):
+    try:
+        with open(path, encoding="utf-8", errors="replace") as stream:
+            lines = [line.rstrip() for line in stream if line.strip()]
+    except OSError:
+        return []
+    return lines[-count:]
+
+
+class Run:
+    """One launch: its children, the signals received and what went wrong."""
+
+    def __init__(self, paths, args):
+        self.paths = paths
+        self.args = args
+        self.sup = Supervisor()
+        self.status = StatusLine()
+        self.stop_signal = None  # first SIGINT/SIGTERM/SIGHUP received
+        self.abort = False  # a second one: skip the graceful steps
+        self.failures = []
+        self.warnings = []
+        self.reported = set()  # children whose failure is already in failures
+        self.logger = None
+        self.sim = None
+        self.agents = []
+        self.sim_buffer = b""
+        self.sim_log = None
+        self.selector = None
+
+    # Signals -------------------------------------------------------------------------------
+
+    def install_signal_handlers(self):
+        for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(signum, self._on_signal)
+
+    def _on_signal(self, signum, _frame):
+        if self.stop_signal is None:
+            self.stop_signal = signum
+        else:
+            self.abort = True
+
+    def stopping(self):
+        return self.stop_signal is not None
+
+    # Children ------------------------------------------------------------------------------
+
+    def start_logger(self, url, log_path, logs_dir):
+        exe = self.paths.require(self.paths.logger_exe)
+        ready = logs_dir / "logger.ready"
+        if ready.exists():
+            ready.unlink()
+        argv = [exe, "--lcm-url", url, "--ready-file", str(ready), "--until-run-end", str(log_path)]
+        self.logger = self.sup.start("logger", argv, logs_dir / "logger.log")
+        self.wait_logger_ready(url, ready)
+
+    def wait_logger_ready(self, url, ready):
+        """Handshake: fleet-logger creates the ready file once it is subscribed."""
+        deadline = time.monotonic() + LOGGER_READY_TIMEOUT_S
+        while not self.stopping() and not ready.exists():
+            if not self.logger.running():
+                last = " | ".join(tail(self.logger.log_path, 2))
+                raise FleetError(f"fleet-logger exited ({self.logger.describe()}): {last}")
+            if time.monotonic() > deadline:
+                raise FleetError(f"fleet-logger did not subscribe on {url} within "
+                                 f"{LOGGER_READY_TIMEOUT_S:.0f} s (is multicast routed? "
+                                 f"see {self.logger.log_path})")
+            time.sleep(0.02)
+
+    def sim_argv(self, sim_exe, scenario_file, robots, summary_path):
+        args = self.args
+        argv = [sim_exe, "--scenario", str(scenario_file), "--agents", str(robots)]
+        if args.seed is not None:
+            argv += ["--seed", str(args.seed)]
+        if args.mode:
+            argv += ["--mode", args.mode]
+        if args.max_time is not None:
+            argv += ["--max-time", f"{args.max_time:g}"]
+        argv += ["--lcm-url", self.url, "--run-id", self.run_id]
+        if args.controller:
+            argv += ["--controller", args.controller]
+        argv += ["--summary", str(summary_path)]
+        stdbuf = shutil.which("stdbuf")  # line-buffered status lines even through a pipe
+        return ([stdbuf, "-oL"] if stdbuf else []) + argv
+
+    def agent_argv(self, agent_exe, robot_id, with_run_id=True):
+        argv = [agent_exe, "--id", str(robot_id), "--lcm-url", self.url]
+        if with_run_id:
+            argv += ["--run-id", self.run_id]
+        if self.args.controller:
+            argv += ["--controller", self.args.controller]
+        for param in self.args.param:
+            argv += ["--param", param]
+        return argv
+
+    def start_sim(self, argv, logs_dir):
+        self.sim_log = open(logs_dir / "sim.log", "wb")
+        self.sim = self.sup.start("sim", argv, stdout_pipe=True)
+        self.sim.log_path = logs_dir / "sim.log"
+        os.set_blocking(self.sim.popen.stdout.fileno(), False)
+        self.selector = selectors.DefaultSelector()
+        self.selector.register(self.sim.popen.stdout, selectors.EVENT_READ)
+
+    def start_agents(self, agent_exe, ids, logs_dir, with_run_id):
+        for robot_id in ids:
+            argv = self.agent_argv(agent_exe, robot_id, with_run_id)
+            self.agents.append(
+                self.sup.start(f"agent-{robot_id}", argv, logs_dir / f"agent-{robot_id}.log"))
+
+    # The world's output --------------------------------------------------------------------
+
+    def pump_sim_output(self, timeout_s):
+        """Reads what the world printed: to sim.log, status lines to the live line. Returns
+        False at end of output."""
+        if self.sim is None or self.sim.popen.stdout.closed:
+            time.sleep(timeout_s)
+            return False
+        if not self.selector.select(timeout_s):
+            return True
+        try:
+            chunk = os.read(self.sim.popen.stdout.fileno(), 65536)
+        except BlockingIOError:
+            return True
+        if not chunk:
+            self._sim_line(self.sim_buffer)
+            self.sim_buffer = b""
+            self.selector.unregister(self.sim.popen.stdout)
+            self.sim.popen.stdout.close()
+            self.sim_log.close()
+            return False
+        self.sim_log.write(chunk)
+        self.sim_log.flush()
+        *lines, self.sim_buffer = (self.sim_buffer + chunk).split(b"\n")
+        for line in lines:
+            self._sim_line(line)
+        return True
+
+    def _sim_line(self, raw):
+        line = raw.decode("utf-8", errors="replace").strip()
+        if not line:
+            return
+        if line.startswith("status "):
+            self.status.update("run: " + line[len("status "):])
+        elif any(word in line.lower() for word in _NOTEWORTHY):
+            self.status.message("sim: " + line)
+
+    def drain_sim_output(self, timeout_s=2.0):
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and self.pump_sim_output(0.05):
+            pass
+
+    # Watching ------------------------------------------------------------------------------
+
+    def watch(self, deadline):
+        """Until the world ends (or, without a world, every agent), a signal, a crash or the
+        deadline. Returns why it stopped: 'done', 'signal', 'crash' or 'timeout'."""
+        helpers = self.agents + ([self.logger] if self.logger else [])
+        while True:
+            self.pump_sim_output(_POLL_S)
+            if self.stopping():
+                return "signal"
+            if self.sim is not None and not self.sim.running():
+                return "done"
+            if self.sim is None and not self.sup.running(self.agents):
+                return "done"
+            # The logger leaves with 0 once it has logged the run's end: the world follows.
+            crashed = [c for c in helpers if not c.running() and c.returncode != 0]
+            if crashed:
+                for child in crashed:
+                    self.failures.append(f"{child.name} died early ({child.describe()})")
+                    self.reported.add(child.name)
+                    self.status.message(f"run: {child.name} died early ({child.describe()})")
+                    self.show_log_tail(child)
+                return "crash"
+            if time.monotonic() > deadline:
+                self.failures.append(f"overall timeout ({self.timeout_s:.0f} s wall clock)")
+                return "timeout"
+
+    def show_log_tail(self, child, count=5):
+        """The last lines of a child's log, so the reason of a failure is on screen."""
+        if child.log_path is None:  # its output went to the terminal
+            return
+        for line in tail(child.log_path, count):
+            self.status.message(f"  {child.log_path.name}: {line}")
+
+    def shut_down(self, reason):
+        """Ordinary end: agents leave by themselves, then the logger stops. Otherwise the
+        world is stopped first so it can still write an aborted summary."""
+        if self.sim is not None:
+            self.drain_sim_output()
+        self.status.finish()
+        aborted = lambda: self.abort  # noqa: E731 (a second signal skips to SIGKILL)
+        if reason == "done":
+            if self.world_sent_stop():
+                self.sup.wait(self.agents, AGENT_EXIT_GRACE_S, self.stopping)
+                if self.logger:  # it leaves by itself once the run's end is in the log
+                    self.sup.wait([self.logger], LOGGER_EXIT_GRACE_S, self.stopping)
+            order = [self.agents, [self.logger] if self.logger else []]
+        else:
+            if reason == "signal":
+                say(f"{signal_name(self.stop_signal)} received: stopping every process")
+            else:
+                say("stopping every process")
+            order = [[self.sim] if self.sim else [], self.agents,
+                     [self.logger] if self.logger else []]
+        self.sup.teardown(order, STOP_GRACE_S, aborted)
+        if self.sim is not None:
+            self.drain_sim_output(0.5)
+
+    def world_sent_stop(self):
+        """The world ended through its own shutdown (completed or aborted), which tells the
+        agents STOP; a crash or a refused input does not."""
+        return self.sim is not None and self.sim.exited_by_itself() and self.sim.returncode in (
+            EXIT_OK, EXIT_FAILED)
+
+    # Judging -------------------------------------------------------------------------------
+
+    def judge(self, reason):
+        """Fills failures/warnings from how each process ended."""
+        sim = self.sim
+        if sim is not None:
+            code = sim.returncode
+            if not sim.exited_by_itself():
+                if reason == "done":
+                    self.failures.append(f"world did not exit ({sim.describe()})")
+            elif code == 1:
+                self.failures.append("world aborted the run (exit 1)")
+                self.show_log_tail(sim)
+            elif code == EXIT_USAGE:
+                self.failures.append("world refused its input (exit 2)")
+                self.show_log_tail(sim)
+            elif code != 0:
+                self.failures.append(f"world crashed ({sim.describe()})")
+                self.show_log_tail(sim)
+        for agent in self.agents:
+            if agent.exited_by_itself():
+                if agent.returncode != 0 and agent.name not in self.reported:
+                    self.failures.append(f"{agent.name} failed ({agent.describe()})")
+                    self.show_log_tail(agent)
+            elif reason == "done":
+                if agent.sent == ["SIGINT"] and agent.returncode == 0:
+                    if not self.world_sent_stop() and self.sim is not None:
+                        continue
+                    self.warnings.append(f"{agent.name} ignored the world's STOP "
+                                         "(stopped with SIGINT)")
+                else:
+                    self.failures.append(f"{agent.name} did not stop ({agent.describe()})")
+        logger = self.logger
+        if logger is not None and reason == "done":
+            if logger.exited_by_itself() and logger.returncode != 0:
+                self.failures.append(f"logger failed ({logger.describe()})")
+            elif logger.sent and logger.sent != ["SIGINT"]:
+                self.failures.append(f"logger did not stop on SIGINT ({logger.describe()})")
+
+    def check_log(self, out_dir):
+        """fleet-logcheck's verdict on the log (one FLEET_WORLD per tick, the run's end
+        logged), stored in summary.json as log_check; a gap is a warning on screen."""
+        summary_path = out_dir / "summary.json"
+        log_path = out_dir / "run.lcmlog"
+        if not summary_path.exists() or not log_path.exists():
+            return
+        exe = self.paths.require(self.paths.logcheck_exe)
+        result = subprocess.run([exe, "--json", str(log_path)], stdin=subprocess.DEVNULL,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                check=False, timeout=300)
+        try:
+            verdict = json.loads(result.stdout)
+            summary = json.loads(summary_path.read_text())
+        except ValueError:
+            self.warnings.append(f"log check failed: {result.stderr.strip()[:200]}")
+            return
+        summary["log_check"] = verdict
+        tmp = summary_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(summary, indent=2) + "\n")
+        tmp.replace(summary_path)
+        if not verdict.get("continuous") or not verdict.get("run_end_seen"):
+            self.warnings.append(f"the log is incomplete: {verdict.get('world_frames')} FLEET_WORLD "
+                                 f"frames, {verdict.get('missing_ticks')} ticks missing, run end "
+                                 f"{'logged' if verdict.get('run_end_seen') else 'missing'}")
+
+    def process_line(self):
+        """'processes: sim exit 0, 8 agents exit 0, logger exit 0 after SIGINT'; agents that
+        ended differently from most are named one by one."""
+        parts = [f"{self.sim.name} {self.sim.describe()}"] if self.sim else []
+        if self.agents:
+            endings = collections.Counter(agent.describe() for agent in self.agents)
+            usual, count = endings.most_common(1)[0]
+            if count > 1:
+                parts.append(f"{count} agents {usual}")
+            parts += [f"{agent.name} {agent.describe()}" for agent in self.agents
+                      if count == 1 or agent.describe() != usual]
+        if self.logger:
+            parts.append(f"{self.logger.name} {self.logger.describe()}")
+        return "processes: " + ", ".join(parts)
+
+
+def print_commands_for_elsewhere(run, scenario_arg, robots, external, agent_exe):
+    url = shlex.quote(run.url)
+    if run.args.world_only:
+        say(f"world is waiting for {robots} agent(s) on {run.url} (run id {run.run_id})")
+        say("start them with: tools/fleet run "
+            f"{shlex.quote(scenario_arg)} --agents-only --agents {robots} --lcm-url {url}")
+    for robot_id in external:
+        argv = run.agent_argv(agent_exe, robot_id)
+        say(f"robot {robot_id} is external: start its agent with: "
+            + " ".join(shlex.quote(a) for a in argv))
+
+
+def render_video(run, out_dir):
+    render_exe = run.paths.require(run.paths.render_exe)
+    argv = [render_exe, str(out_dir / "run.lcmlog"), "--out", str(out_dir / "video.mp4"),
+            "--paths", str(out_dir / "paths.png")]
+    # On a terminal the renderer's own progress bar shows; otherwise its output is logged.
+    log_path = None if sys.stdout.isatty() else out_dir / "logs" / "render.log"
+    say("rendering video ...")
+    child = run.sup.start("render", argv, log_path)
+    run.sup.wait([child], float("inf"), run.stopping)
+    if child.running():
+        run.sup.teardown([[child]], STOP_GRACE_S, lambda: run.abort)
+        run.failures.append("rendering interrupted")
+        return
+    if child.returncode != 0:
+        run.failures.append(f"fleet-render failed ({child.describe()})")
+        run.show_log_tail(child)
+        return
+    say(f"video {out_dir / 'video.mp4'}  paths {out_dir / 'paths.png'}")
+
+
+def run_command(paths, args):
+    validate_args(args)
+    scenario_file = paths.resolve_scenario(args.scenario)
+    needs_check = not (args.agents_only and args.agents is not None)
+    sim_exe = paths.require(paths.sim_exe) if (needs_check or not args.agents_only) else None
+    agent_exe = paths.require(paths.agent_exe) if not args.world_only else None
+    if args.video:
+        paths.require(paths.render_exe)
+    info = {}
+    if needs_check:
+        robots, info = check_scenario(sim_exe, scenario_file, args.agents, args.seed)
+    else:
+        robots = args.agents
+    external = sorted(set(args.external))
+    bad = [i for i in external if not 0 <= i < robots]
+    if bad:
+        raise FleetError(f"--external {bad[0]}: robot ids are 0..{robots - 1}", EXIT_USAGE)
+
+    scenario_name = scenario_file.stem
+    out_dir = Path(args.out).resolve() if args.out else default_out_dir(paths.runs_dir,
+                                                                         scenario_name)
+    prepare_out_dir(out_dir)
+    logs_dir = out_dir / "logs"
+
+    run = Run(paths, args)
+    run.url = args.lcm_url or lcm_util.fresh_lcm_url()
+    run.run_id = args.run_id or lcm_util.new_run_id()
+    max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
+    run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
+    agent_ids = [] if args.world_only else [i for i in range(robots) if i not in external]
+    what = "agents only" if args.agents_only else ("world only" if args.world_only else "")
+    say(f"{scenario_name}: {robots} robot(s){' (' + what + ')' if what else ''}, out {out_dir}")
+    if args.agents_only:
+        say(f"lcm {run.url}  run id: the world's")
+    else:
+        say(f"lcm {run.url}  run id {run.run_id}")
+
+    run.install_signal_handlers()
+    reason = "signal"
+    try:
+        if not args.agents_only:
+            run.start_logger(run.url, out_dir / "run.lcmlog", logs_dir)
+        if not run.stopping():
+            if not args.agents_only:
+                argv = run.sim_argv(sim_exe, scenario_file, robots, out_dir / "summary.json")
+                run.start_sim(argv, logs_dir)
+            run.start_agents(agent_exe, agent_ids, logs_dir, not args.agents_only)
+            print_commands_for_elsewhere(run, args.scenario, robots, external, agent_exe)
+            reason = run.watch(time.monotonic() + run.timeout_s)
+    except (FleetError, OSError) as error:
+        run.failures.append(str(error))
+        reason = "crash"
+    finally:
+        run.shut_down(reason)
+    run.judge(reason)
+
+    if not args.agents_only:
+        run.check_log(out_dir)
+        try:
+            for line in format_summary(load_summary(out_dir / "summary.json")):
+                print(line)
+        except ValueError as error:
+            say(str(error))
+            if reason == "done" and run.sim.returncode == 0:
+                run.failures.append(str(error))
+    say(run.process_line())
+    if args.video:
+        if not run.failures and not run.stopping():
+            render_video(run, out_dir)
+        else:
+            say("no video: the run did not complete")
+
+    for warning in run.warnings:
+        say(f"warning: {warning}")
+    if run.stopping():
+        say(f"interrupted by {signal_name(run.stop_signal)}; logs in {logs_dir}")
+        return 128 + run.stop_signal
+    if run.failures:
+        say("FAILED: " + "; ".join(run.failures) + f" (logs in {logs_dir})", sys.stderr)
+        if run.sim is not None and run.sim.returncode == EXIT_USAGE:
+            return EXIT_USAGE
+        return EXIT_FAILED
+    say(f"ok ({out_dir})")
+    return EXIT_OK
+
+
+def _float_or_none(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
