@@ -1,5 +1,6 @@
 #include "agent/agent_process.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -109,8 +110,10 @@ class AgentProcess {
       std::fprintf(stderr, "fleet-agent %d: refused by the world: %s\n", options_.robot_id, msg.reason.c_str());
       exit_code_ = kAgentExitRefused;
     } else if (msg.kind == fleet::run_control_t::STOP) {
-      std::printf("fleet-agent %d: run ended (%s), %lld ticks answered\n", options_.robot_id, msg.reason.c_str(),
-                  static_cast<long long>(answered_));
+      struct rusage usage {};
+      getrusage(RUSAGE_SELF, &usage);
+      std::printf("fleet-agent %d: run ended (%s), %lld ticks answered, peak RSS %.1f MB\n", options_.robot_id,
+                  msg.reason.c_str(), static_cast<long long>(answered_), static_cast<double>(usage.ru_maxrss) / 1024.0);
       exit_code_ = kAgentExitDone;
     }
   }

@@ -12,9 +12,9 @@
 #include "lcmtypes/transport/cli_flags.h"
 #include "lcmtypes/transport/lcm_connection.h"
 #include "lcmtypes/transport/stop_flag.h"
-#include "sim/bench/bench_scenario.h"
 #include "sim/bench/world_alone.h"
 #include "sim/runner/world_process.h"
+#include "sim/scenario/moving_overrides.h"
 #include "sim/scenario/scenario_parser.h"
 
 namespace {
@@ -51,7 +51,10 @@ message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
   --bench                no LCM: step the world with the controllers in-process
                          for --ticks ticks (default 600), then the same bodies
                          and rays with a bare ODE loop; print one JSON line
-  --moving M             --bench: add M moving obstacles (default 20)
+  --moving M             keep the scenario's first M moving obstacles, or add
+                         seeded random walkers up to M (with --bench: add M,
+                         default 20)
+  --obstacle-speed MPS   every moving obstacle moves at MPS
   --ticks T              --bench: ticks to step (default 600)
   --help                 this text
 
@@ -88,8 +91,8 @@ int run_bench(const fleet::sim::Scenario& arena, const fleet::transport::CliFlag
   const long long moving = flags.get_int("moving").value_or(20);
   const long long ticks = flags.get_int("ticks").value_or(600);
   if (moving < 0 || ticks < 1) throw fleet::transport::FlagError("--moving must be >= 0 and --ticks >= 1");
-  const fleet::sim::Scenario scenario =
-      fleet::sim::with_moving_obstacles(arena, static_cast<int>(moving), arena.seed);
+  fleet::sim::Scenario scenario = arena;
+  fleet::sim::set_moving_count(scenario, static_cast<int>(scenario.moving.size() + moving), scenario.seed);
   const auto ours = fleet::sim::bench_world_alone(scenario, flags.get_or("controller", "fleet"), ticks);
   const double world_rss_mb = peak_rss_mb();
   const auto bare = fleet::sim::bench_bare_ode(scenario, ticks);
@@ -113,7 +116,7 @@ int do_main(int argc, char** argv) {
   fleet::transport::CliFlags flags(
       {"scenario", "agents", "seed", "mode", "max-time", "lcm-url", "run-id", "controller", "summary",
        "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "rejoin-timeout", "command-timeout", "status-interval",
-       "list-scenarios", "moving", "ticks"},
+       "list-scenarios", "moving", "ticks", "obstacle-speed"},
       {"check", "help", "bench"});
   flags.parse(argc, argv);
   if (flags.has("help")) {
@@ -139,8 +142,17 @@ int do_main(int argc, char** argv) {
     scenario.stepping.max_time_s = *t;
   }
   if (flags.has("bench")) return run_bench(scenario, flags);
+  if (const auto m = flags.get_int("moving")) {
+    if (*m < 0) throw fleet::transport::FlagError("--moving must be >= 0");
+    fleet::sim::set_moving_count(scenario, static_cast<int>(*m), scenario.seed);
+  }
+  if (const auto v = flags.get_double("obstacle-speed")) {
+    if (*v < 0.0) throw fleet::transport::FlagError("--obstacle-speed must be >= 0");
+    fleet::sim::set_moving_speed(scenario, *v);
+  }
   if (flags.has("check")) {
-    std::printf("robots=%zu\n", scenario.robots.size());
+    std::printf("robots=%zu moving=%zu max_time_s=%g\n", scenario.robots.size(), scenario.moving.size(),
+                scenario.stepping.max_time_s);
     return 0;
   }
 

@@ -1,5 +1,6 @@
 #include "sim/runner/run_summary.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,22 @@ nlohmann::ordered_json finite_or_null(double value) {
 double round_to(double value, double step) { return std::round(value / step) * step; }
 
 }  // namespace
+
+LatencyPercentiles latency_percentiles(std::vector<float> samples_ms) {
+  LatencyPercentiles p;
+  if (samples_ms.empty()) return p;
+  std::sort(samples_ms.begin(), samples_ms.end());
+  const auto rank = [&samples_ms](double q) {
+    const size_t i = static_cast<size_t>(std::ceil(q * static_cast<double>(samples_ms.size()))) - 1;
+    return static_cast<double>(samples_ms[std::min(i, samples_ms.size() - 1)]);
+  };
+  p.p50_ms = rank(0.50);
+  p.p90_ms = rank(0.90);
+  p.p99_ms = rank(0.99);
+  p.max_ms = samples_ms.back();
+  p.samples = static_cast<int64_t>(samples_ms.size());
+  return p;
+}
 
 std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& robots) {
   nlohmann::ordered_json rejected = nlohmann::ordered_json::object();
@@ -56,6 +73,13 @@ std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& r
       {"outcome", run.outcome},
       {"overruns", run.overruns},
       {"resent_sensors", run.resent_sensors},
+      {"tick_latency_ms",
+       {{"p50", round_to(run.tick_latency_ms.p50_ms, 1e-3)},
+        {"p90", round_to(run.tick_latency_ms.p90_ms, 1e-3)},
+        {"p99", round_to(run.tick_latency_ms.p99_ms, 1e-3)},
+        {"max", round_to(run.tick_latency_ms.max_ms, 1e-3)},
+        {"samples", run.tick_latency_ms.samples}}},
+      {"peak_rss_mb", round_to(run.peak_rss_mb, 1e-2)},
       {"rejected_messages", rejected},
       {"robots", robot_list},
   };

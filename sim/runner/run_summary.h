@@ -9,6 +9,17 @@
 
 namespace fleet::sim {
 
+struct LatencyPercentiles {
+  double p50_ms{};
+  double p90_ms{};
+  double p99_ms{};
+  double max_ms{};
+  int64_t samples{};
+};
+
+// Percentiles (nearest rank) of per-tick latencies; zeros when there are none.
+LatencyPercentiles latency_percentiles(std::vector<float> samples_ms);
+
 struct RunFacts {
   std::string scenario;
   uint64_t seed{};
@@ -22,6 +33,8 @@ struct RunFacts {
   std::string abort_reason;  // empty unless aborted
   int64_t overruns{};        // realtime: control periods that overran
   int64_t resent_sensors{};  // lockstep: sensor messages re-sent to late agents
+  LatencyPercentiles tick_latency_ms;  // lockstep: sensors out -> every command in
+  double peak_rss_mb{};
   RejectionCounts rejected;
 };
 

@@ -1,5 +1,6 @@
 #include "sim/runner/world_process.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -40,6 +41,12 @@ std::string random_run_id() {
   std::string id(12, '0');
   for (char& c : id) c = kHex[random() % 16];
   return id;
+}
+
+double peak_rss_mb() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
 int64_t sim_utime(double sim_time_s) { return static_cast<int64_t>(std::llround(sim_time_s * 1e6)); }
@@ -93,6 +100,7 @@ class WorldProcess {
                           scenario.seed * 7919ULL + static_cast<uint64_t>(i) + 1);
     }
     rays_.resize(static_cast<size_t>(n));
+    exchange_ms_.reserve(static_cast<size_t>(scenario.stepping.max_time_s / scenario.stepping.dt_s) + 1);
     lcm_->subscribe(transport::kHelloChannel, &WorldProcess::on_hello, this);
     lcm_->subscribe("FLEET_COMMAND_[0-9]+", &WorldProcess::on_command, this);
     started_us_ = transport::monotonic_us();
@@ -268,6 +276,7 @@ class WorldProcess {
       }
     }
     const int64_t start_us = transport::monotonic_us();
+    const bool timed = !waiting.empty();
     const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
     const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
     int64_t next_retry_us = start_us + retry_us;
@@ -294,6 +303,7 @@ class WorldProcess {
       const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
       lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)));
     }
+    if (timed) exchange_ms_.push_back(static_cast<float>(transport::monotonic_us() - start_us) * 1e-3f);
     for (int id = 0; id < world_.robot_count(); ++id) {
       AgentSlot& agent = agents_[static_cast<size_t>(id)];
       world_.set_robot_input(id, needs_command(id) && agent.answered ? agent.input : brake_input());
@@ -433,6 +443,8 @@ class WorldProcess {
     facts.abort_reason = abort_reason_;
     facts.overruns = overruns_;
     facts.resent_sensors = resent_sensors_;
+    facts.tick_latency_ms = latency_percentiles(exchange_ms_);
+    facts.peak_rss_mb = peak_rss_mb();
     facts.rejected = rejected_;
     const std::string tmp = options_.summary_path + ".tmp";
     {
@@ -616,6 +628,7 @@ class WorldProcess {
   int64_t next_period_us_{0};
   int64_t overruns_{0};
   int64_t resent_sensors_{0};
+  std::vector<float> exchange_ms_;  // lockstep: sensors out -> last command in, per tick
   std::string outcome_;
   std::string abort_reason_;
 };

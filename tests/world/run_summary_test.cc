@@ -41,5 +41,17 @@ TEST(RunSummary, HasEveryFieldOfTheBrief) {
   EXPECT_EQ(r["collisions"]["robot"], 0);
 }
 
+TEST(RunSummary, LatencyPercentilesByNearestRank) {
+  std::vector<float> samples;
+  for (int i = 1; i <= 100; ++i) samples.push_back(static_cast<float>(i));
+  const LatencyPercentiles p = latency_percentiles(samples);
+  EXPECT_DOUBLE_EQ(p.p50_ms, 50.0);
+  EXPECT_DOUBLE_EQ(p.p90_ms, 90.0);
+  EXPECT_DOUBLE_EQ(p.p99_ms, 99.0);
+  EXPECT_DOUBLE_EQ(p.max_ms, 100.0);
+  EXPECT_EQ(p.samples, 100);
+  EXPECT_EQ(latency_percentiles({}).samples, 0);
+}
+
 }  // namespace
 }  // namespace fleet::sim
