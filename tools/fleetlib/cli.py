@@ -4,7 +4,7 @@ import argparse
 import subprocess
 import sys
 
-from . import render_cmd, run_cmd, scenarios_cmd, setup_cmd, stress_cmd
+from . import bench_cmd, render_cmd, run_cmd, scenarios_cmd, setup_cmd, stress_cmd
 from .errors import EXIT_USAGE, FleetError
 from .paths import Paths
 
@@ -110,6 +110,16 @@ def _positive_float(text):
     return value
 
 
+def _non_negative_float(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got '{text}'") from None
+    if not 0.0 <= value < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number >= 0, got '{text}'")
+    return value
+
+
 def _run_id(text):
     if not text or any(c not in "0123456789abcdefABCDEF" for c in text):
         raise argparse.ArgumentTypeError(f"expected hex characters, got '{text}'")
@@ -132,6 +142,11 @@ def make_run_parser():
                         help="stepping: lockstep (deterministic, the world's default) or realtime")
     parser.add_argument("--max-time", type=_positive_float, metavar="SEC",
                         help="simulated time limit (default: the scenario's)")
+    parser.add_argument("--moving", type=_non_negative_int, metavar="M",
+                        help="moving obstacles: the scenario's first M, or seeded random walkers "
+                             "added up to M")
+    parser.add_argument("--obstacle-speed", type=_non_negative_float, metavar="MPS",
+                        help="speed of every moving obstacle")
     parser.add_argument("--controller", metavar="NAME",
                         help="controller of every agent, e.g. thesis or fleet")
     parser.add_argument("--out", metavar="DIR",
@@ -211,15 +226,6 @@ def cmd_render(paths, argv):
     return render_cmd.render_command(paths, argv)
 
 
-def _not_yet(name, usage):
-    def command(_paths, argv):
-        if argv and argv[0] in ("-h", "--help"):
-            print(f"usage: tools/fleet {name} {usage}\n\nNot yet implemented.")
-            return 0
-        raise FleetError(f"{name}: not yet implemented", EXIT_USAGE)
-    return command
-
-
 COMMANDS = {
     "setup": cmd_setup,
     "demo": cmd_demo,
@@ -228,7 +234,7 @@ COMMANDS = {
     "render": cmd_render,
     "scenarios": cmd_scenarios,
     "stress": stress_cmd.stress_command,
-    "bench": _not_yet("bench", "[--quick]"),
+    "bench": bench_cmd.bench_command,
 }
 
 

@@ -52,7 +52,17 @@ def parse_check_output(text):
     return info
 
 
-def check_scenario(sim_exe, scenario_file, agents, seed):
+def scenario_overrides(args):
+    """fleet-sim flags that change the scenario's moving obstacles (run --moving, --obstacle-speed)."""
+    argv = []
+    if getattr(args, "moving", None) is not None:
+        argv += ["--moving", str(args.moving)]
+    if getattr(args, "obstacle_speed", None) is not None:
+        argv += ["--obstacle-speed", f"{args.obstacle_speed:g}"]
+    return argv
+
+
+def check_scenario(sim_exe, scenario_file, agents, seed, extra=()):
     """Runs fleet-sim --check; returns (robot count, info dict) or raises FleetError (exit 2 for
     bad input, with the world's own one-line error)."""
     argv = [sim_exe, "--scenario", str(scenario_file)]
@@ -60,6 +70,7 @@ def check_scenario(sim_exe, scenario_file, agents, seed):
         argv += ["--agents", str(agents)]
     if seed is not None:
         argv += ["--seed", str(seed)]
+    argv += list(extra)
     argv.append("--check")
     try:
         result = subprocess.run(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
@@ -207,6 +218,7 @@ class Run:
             argv += ["--mode", args.mode]
         if args.max_time is not None:
             argv += ["--max-time", f"{args.max_time:g}"]
+        argv += scenario_overrides(args)
         argv += ["--lcm-url", self.url, "--run-id", self.run_id]
         if args.controller:
             argv += ["--controller", args.controller]
@@ -467,7 +479,8 @@ def run_command(paths, args):
         paths.require(paths.render_exe)
     info = {}
     if needs_check:
-        robots, info = check_scenario(sim_exe, scenario_file, args.agents, args.seed)
+        robots, info = check_scenario(sim_exe, scenario_file, args.agents, args.seed,
+                                      scenario_overrides(args))
     else:
         robots = args.agents
     external = sorted(set(args.external))
