@@ -11,7 +11,7 @@ from .paths import Paths
 # The scenario and flags of `tools/fleet demo` (DESIGN.md: the thesis arena, 4 robots, moving
 # obstacles).
 DEMO_SCENARIO = "thesis_arena_fleet"
-DEMO_ARGS = ["--agents", "4", "--video"]
+DEMO_ARGS = ["--agents", "4", "--video", "--video-speed", "4"]  # a 6 min run plays in 1.5 min
 DEMO_OUT = "runs/demo"  # relative to the project root
 CTEST_TIMEOUT_S = 600
 
@@ -153,6 +153,8 @@ def make_run_parser():
                         help="output directory (default: runs/<scenario>-<timestamp>)")
     parser.add_argument("--video", action="store_true",
                         help="afterwards render DIR/video.mp4 and DIR/paths.png")
+    parser.add_argument("--video-speed", type=_positive_float, default=1.0, metavar="X",
+                        help="with --video: play X times faster than simulated time (default 1)")
     parser.add_argument("--lcm-url", metavar="URL",
                         help="LCM URL (default: a fresh udpm://239.255.76.67:PORT?ttl=0 per run)")
     parser.add_argument("--external", type=_non_negative_int, action="append", default=[],

@@ -452,7 +452,8 @@ def print_commands_for_elsewhere(run, scenario_arg, robots, external, agent_exe)
 def render_video(run, out_dir):
     render_exe = run.paths.require(run.paths.render_exe)
     argv = [render_exe, str(out_dir / "run.lcmlog"), "--out", str(out_dir / "video.mp4"),
-            "--paths", str(out_dir / "paths.png")]
+            "--paths", str(out_dir / "paths.png"),
+            "--speed", f"{getattr(run.args, 'video_speed', 1.0):g}"]
     # On a terminal the renderer's own progress bar shows; otherwise its output is logged.
     log_path = None if sys.stdout.isatty() else out_dir / "logs" / "render.log"
     say("rendering video ...")

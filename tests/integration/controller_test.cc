@@ -1,0 +1,77 @@
+// The controllers in the real world: one robot through the thesis scenes, and
+// head-on, crossing and antipodal fleets getting past each other.
+#include <gtest/gtest.h>
+
+#include "tests/integration/fleet_run.h"
+
+namespace fleet::testing {
+namespace {
+
+struct Case {
+  const char* scenario;
+  int agents;
+  int seed;
+  const char* controller;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scenario << " x" << c.agents << " seed " << c.seed << " " << c.controller;
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.scenario) + "_seed" + std::to_string(info.param.seed) + "_" + info.param.controller;
+}
+
+nlohmann::json run_case(const Case& c) {
+  RunSpec spec{c.scenario, c.agents, {"--seed", std::to_string(c.seed)}};
+  spec.agent_args = {"--controller", c.controller};
+  FleetRun run(case_name({c, 0}), spec);
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  EXPECT_TRUE(run.leftovers().empty());
+  return run.summary();
+}
+
+class SingleRobot : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SingleRobot, ReachesTheGoalWithoutCollision) {
+  const auto summary = run_case(GetParam());
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  const auto& c = summary["robots"][0]["collisions"];
+  EXPECT_EQ(c["static"], 0) << summary.dump(2);
+  EXPECT_EQ(c["moving"], 0);
+  EXPECT_EQ(c["robot"], 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ThesisScenes, SingleRobot,
+    ::testing::Values(Case{"thesis_arena", 1, 1, "fleet"}, Case{"thesis_arena", 1, 2, "fleet"},
+                      Case{"thesis_arena", 1, 3, "fleet"}, Case{"thesis_arena", 1, 4, "fleet"},
+                      Case{"thesis_arena", 1, 5, "fleet"}, Case{"l_shape", 1, 1, "fleet"},
+                      Case{"converse_l_shape", 1, 1, "fleet"}, Case{"four_cubes", 1, 1, "fleet"},
+                      Case{"u_shape", 1, 1, "fleet"}, Case{"empty", 1, 1, "thesis"},
+                      Case{"four_cubes", 1, 1, "thesis"}, Case{"u_shape", 1, 1, "thesis"}),
+    case_name);
+
+class Fleet : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Fleet, RobotsGetPastEachOtherWithoutTouching) {
+  const auto summary = run_case(GetParam());
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  for (const auto& robot : summary["robots"]) EXPECT_EQ(robot["collisions"]["robot"], 0) << robot.dump();
+}
+
+std::vector<Case> fleet_cases() {
+  std::vector<Case> cases;
+  for (int seed = 1; seed <= 10; ++seed) {
+    cases.push_back({"swap_2", 2, seed, "fleet"});
+    cases.push_back({"crossing_4", 4, seed, "fleet"});
+    cases.push_back({"circle_8", 8, seed, "fleet"});
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(HeadOnCrossingAntipodal, Fleet, ::testing::ValuesIn(fleet_cases()), case_name);
+
+}  // namespace
+}  // namespace fleet::testing
