@@ -126,6 +126,7 @@ class WorldProcess {
         realtime_exchange();
       }
       advance();
+      maybe_heartbeat(transport::monotonic_us());
       maybe_print_status(false);
       if (all_reached()) return finish("all_reached");
       if (none_driven() && !wait_for_rejoin()) {
@@ -172,14 +173,10 @@ class WorldProcess {
     std::fprintf(stderr, "fleet-sim: no agent left to drive a robot; waiting %.0f s for one to rejoin\n",
                  options_.rejoin_timeout_s);
     const int64_t deadline_us = transport::monotonic_us() + static_cast<int64_t>(options_.rejoin_timeout_s * 1e6);
-    int64_t next_heartbeat_us = 0;
     while (none_driven()) {
       const int64_t now = transport::monotonic_us();
       if (now > deadline_us || transport::stop_requested()) return false;
-      if (now >= next_heartbeat_us) {
-        publish_control(fleet::run_control_t::HEARTBEAT, -1, 0, "");
-        next_heartbeat_us = now + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
-      }
+      maybe_heartbeat(now);
       lcm_->handleTimeout(20);
     }
     return true;
@@ -261,6 +258,14 @@ class WorldProcess {
     agent.last_applied_tick = command.tick;
   }
 
+  // Agents whose robot needs no command (it reached its goal) hear no sensor
+  // messages: the heartbeat tells them the world is alive.
+  void maybe_heartbeat(int64_t now_us) {
+    if (now_us < next_heartbeat_us_) return;
+    publish_control(fleet::run_control_t::HEARTBEAT, -1, 0, "");
+    next_heartbeat_us_ = now_us + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
+  }
+
   bool needs_command(int id) const {
     const AgentSlot& agent = agents_[static_cast<size_t>(id)];
     return agent.joined && !agent.lost && !metrics_[static_cast<size_t>(id)].reached();
@@ -280,7 +285,6 @@ class WorldProcess {
     const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
     const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
     int64_t next_retry_us = start_us + retry_us;
-    int64_t next_heartbeat_us = start_us + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
     while (true) {
       waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
                                    [this](int id) { return agents_[static_cast<size_t>(id)].answered; }),
@@ -296,10 +300,7 @@ class WorldProcess {
         resent_sensors_ += static_cast<int64_t>(waiting.size());
         next_retry_us = now + retry_us;
       }
-      if (now >= next_heartbeat_us) {
-        publish_control(fleet::run_control_t::HEARTBEAT, -1, 0, "");
-        next_heartbeat_us = now + static_cast<int64_t>(kHeartbeatIntervalS * 1e6);
-      }
+      maybe_heartbeat(now);
       const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
       lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)));
     }
@@ -625,6 +626,7 @@ class WorldProcess {
   int64_t started_us_{0};
   int64_t wall_start_us_{0};
   int64_t next_status_us_{0};
+  int64_t next_heartbeat_us_{0};
   int64_t next_period_us_{0};
   int64_t overruns_{0};
   int64_t resent_sensors_{0};

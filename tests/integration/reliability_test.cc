@@ -84,6 +84,18 @@ TEST(Reliability, AKilledAgentIsLostAndTheOthersGoOn) {
   EXPECT_TRUE(run.leftovers().empty());
 }
 
+TEST(Reliability, AnAgentWhoseRobotArrivedEarlyWaitsForTheRunsEnd) {
+  RunSpec spec{test_scenario("early_finisher")};
+  spec.sim_args = {"--mode", "realtime"};  // robot 1 needs ~12 s of wall clock after robot 0 arrived
+  spec.agent_args = {"--silence-timeout", "3"};
+  FleetRun run("early_finisher", spec);
+  run.start();
+  ASSERT_EQ(run.finish(), 0);
+  EXPECT_EQ(run.summary()["outcome"], "all_reached") << run.summary().dump(2);
+  EXPECT_EQ(run.agent_exit_codes(), (std::vector<int>{0, 0})) << "the world's heartbeat keeps agent 0 waiting";
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
 TEST(Reliability, ARestartedAgentRejoins) {
   RunSpec spec{"empty"};
   spec.sim_args = {"--lost-timeout", "1", "--rejoin-timeout", "20"};
