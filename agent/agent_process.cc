@@ -14,6 +14,7 @@
 #include <fleet/run_control_t.hpp>
 
 #include "agent/controller/controller.h"
+#include "lcmtypes/transport/lanes.h"
 #include "lcmtypes/transport/lcm_connection.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "lcmtypes/transport/wall_clock.h"
@@ -54,10 +55,11 @@ class AgentProcess {
       : options_(options),
         run_id_(options.run_id),
         host_(host_name()),
-        pid_(getpid()),
-        lcm_(transport::open_lcm(options.lcm_url)) {
-    lcm_->subscribe(transport::kControlChannel, &AgentProcess::on_control, this);
-    lcm_->subscribe(transport::sensors_channel(options.robot_id), &AgentProcess::on_sensors, this);
+        pid_(getpid()) {
+    control_ = &lcm_.at(options.lcm_url);
+    robot_lane_ = control_;  // until the world says it uses lanes
+    control_->subscribe(transport::kControlChannel, &AgentProcess::on_control, this);
+    control_->subscribe(transport::sensors_channel(options.robot_id), &AgentProcess::on_sensors, this);
   }
 
   int run() {
@@ -79,7 +81,7 @@ class AgentProcess {
                      options_.silence_timeout_s);
         return kAgentExitSilent;
       }
-      lcm_->handleTimeout(50);
+      lcm_.handle_timeout(50);
     }
     return *exit_code_;
   }
@@ -94,7 +96,7 @@ class AgentProcess {
     hello.controller = options_.controller.value_or(controller_ ? controller_->name() : kDefaultController);
     hello.pid = pid_;
     hello.host = host_;
-    lcm_->publish(transport::kHelloChannel, &hello);
+    control_->publish(transport::kHelloChannel, &hello);
   }
 
   void on_control(const lcm::ReceiveBuffer* buffer, const std::string&) {
@@ -118,6 +120,14 @@ class AgentProcess {
     }
   }
 
+  // The robot's own lane, once the world says it spreads robots over lanes.
+  void join_lane(int lanes) {
+    const std::string url = transport::LaneLayout{lanes}.robot_url(options_.lcm_url, options_.robot_id);
+    if (url == options_.lcm_url || robot_lane_ != control_) return;
+    robot_lane_ = &lcm_.at(url);
+    robot_lane_->subscribe(transport::sensors_channel(options_.robot_id), &AgentProcess::on_sensors, this);
+  }
+
   void welcome(const fleet::run_control_t& msg) {
     ControllerParams params;
     const std::string name = options_.controller.value_or(msg.controller.empty() ? kDefaultController : msg.controller);
@@ -131,6 +141,7 @@ class AgentProcess {
       return;
     }
     params_ = params;
+    join_lane(msg.lanes);
     welcomed_ = true;
     std::printf("fleet-agent %d: joined run %s with controller %s\n", options_.robot_id, run_id_.c_str(), name.c_str());
     std::fflush(stdout);
@@ -144,7 +155,7 @@ class AgentProcess {
     if (!welcomed_) return;  // the hello loop is still running; the world re-sends
     if (msg.tick < last_tick_) return;  // stale
     if (msg.tick == last_tick_) {      // a re-sent tick: same answer
-      lcm_->publish(transport::command_channel(options_.robot_id), &last_command_);
+      robot_lane_->publish(transport::command_channel(options_.robot_id), &last_command_);
       return;
     }
     const Observation obs = to_observation(msg);
@@ -172,14 +183,16 @@ class AgentProcess {
     out.active_rays_mask = static_cast<int32_t>(command.active_rays_mask);
     last_tick_ = msg.tick;
     ++answered_;
-    lcm_->publish(transport::command_channel(options_.robot_id), &out);
+    robot_lane_->publish(transport::command_channel(options_.robot_id), &out);
   }
 
   AgentOptions options_;
   std::string run_id_;
   std::string host_;
   int32_t pid_;
-  std::unique_ptr<lcm::LCM> lcm_;
+  transport::LcmGroup lcm_;
+  lcm::LCM* control_{};     // hello and control
+  lcm::LCM* robot_lane_{};  // this robot's sensors and commands
   std::unique_ptr<Controller> controller_;
   ControllerParams params_;
   fleet::robot_command_t last_command_;

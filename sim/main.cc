@@ -34,6 +34,10 @@ message per robot per tick over LCM and applies each robot's FLEET_COMMAND_<id>.
   --mode M               lockstep (default, deterministic) or realtime
   --max-time SEC         simulated time limit (default: the scenario's)
   --lcm-url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0)
+  --lanes K              spread the robots' sensor and command channels over K
+                         more UDP ports after the URL's (FLEET_WORLD on port+1),
+                         so an agent hears only its robot's traffic (default 0:
+                         everything on the one URL); agents learn K at welcome
   --run-id ID            run id every message carries (default: random)
   --controller NAME      controller the agents are told to run unless the
                          scenario names one per robot (default fleet)
@@ -116,7 +120,7 @@ int do_main(int argc, char** argv) {
   fleet::transport::CliFlags flags(
       {"scenario", "agents", "seed", "mode", "max-time", "lcm-url", "run-id", "controller", "summary",
        "hello-timeout", "retry-ms", "deadline-ms", "lost-timeout", "rejoin-timeout", "command-timeout", "status-interval",
-       "list-scenarios", "moving", "ticks", "obstacle-speed"},
+       "list-scenarios", "moving", "ticks", "obstacle-speed", "lanes"},
       {"check", "help", "bench"});
   flags.parse(argc, argv);
   if (flags.has("help")) {
@@ -159,6 +163,10 @@ int do_main(int argc, char** argv) {
   fleet::sim::ProcessOptions options;
   options.lcm_url = flags.get_or("lcm-url", fleet::transport::kDefaultLcmUrl);
   options.run_id = flags.get_or("run-id", "");
+  if (const auto k = flags.get_int("lanes")) {
+    if (*k < 0 || *k > 4096) throw fleet::transport::FlagError("--lanes must be in 0..4096");
+    options.lanes = static_cast<int>(*k);
+  }
   options.controller = flags.get_or("controller", options.controller);
   options.summary_path = flags.get_or("summary", "");
   const std::string mode = flags.get_or("mode", "lockstep");

@@ -5,7 +5,8 @@ It speaks the same protocol as fleet-agent (see docs/architecture.md):
   1. learn the run id from FLEET_CONTROL ANNOUNCE (or take --run-id),
   2. say hello on FLEET_HELLO until the world answers WELCOME,
   3. answer every FLEET_SENSORS_<id> with a FLEET_COMMAND_<id> for the same
-     tick (a re-sent tick gets the same answer),
+     tick (a re-sent tick gets the same answer); when the WELCOME says the run
+     uses lanes, both are on the robot's own port (lcmtypes/transport/lanes.h),
   4. exit on FLEET_CONTROL STOP, or when the world falls silent.
 
 Its controller is deliberately simple: turn towards the goal, drive when
@@ -21,6 +22,8 @@ Needs the PyPI package `lcm` and the generated message types
 import argparse
 import math
 import os
+import re
+import select
 import socket
 import sys
 import time
@@ -33,6 +36,14 @@ from fleet import hello_t, robot_command_t, robot_sensors_t, run_control_t  # no
 
 MASS_KG = 10.0  # the world's robot; the world also sends it at WELCOME
 TOP_SPEED_MPS = 2.0
+
+
+def lane_url(base_url, offset):
+    """The URL `offset` ports above a udpm URL's (the world's lanes: 2 + id % lanes for robot id)."""
+    match = re.match(r"^(udpm://[^:/?]+)(?::(\d+))?(.*)$", base_url)
+    if not match or offset == 0:
+        return base_url
+    return f"{match.group(1)}:{int(match.group(2) or 7667) + offset}{match.group(3)}"
 
 
 def decide(sensors):
@@ -53,6 +64,7 @@ class Agent:
     def __init__(self, args):
         self.args = args
         self.lc = lcm.LCM(args.lcm_url)
+        self.lane = self.lc  # the robot's own lane, once the world says it uses lanes
         self.run_id = args.run_id
         self.welcomed = False
         self.done = None
@@ -74,6 +86,9 @@ class Agent:
         self.last_heard = time.monotonic()
         mine = msg.robot_id == self.args.id and msg.pid == os.getpid()
         if msg.kind == run_control_t.WELCOME and mine:
+            if msg.lanes > 0 and self.lane is self.lc:
+                self.lane = lcm.LCM(lane_url(self.args.lcm_url, 2 + self.args.id % msg.lanes))
+                self.lane.subscribe("FLEET_SENSORS_%d" % self.args.id, self.on_sensors)
             self.welcomed = True
             print("python agent %d: joined run %s" % (self.args.id, self.run_id), flush=True)
         elif msg.kind == run_control_t.REFUSE and mine:
@@ -100,7 +115,7 @@ class Agent:
             cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping = forward, turn, damping
             cmd.behavior, cmd.active_rays_mask = behavior, 0
             self.last_command, self.last_tick = cmd.encode(), msg.tick
-        self.lc.publish("FLEET_COMMAND_%d" % self.args.id, self.last_command)
+        self.lane.publish("FLEET_COMMAND_%d" % self.args.id, self.last_command)
 
     def hello(self):
         msg = hello_t()
@@ -123,7 +138,11 @@ class Agent:
             if self.last_heard is not None and now - self.last_heard > self.args.silence_timeout:
                 print("python agent: the world fell silent", file=sys.stderr)
                 return 1
-            self.lc.handle_timeout(50)
+            instances = [self.lc] if self.lane is self.lc else [self.lc, self.lane]
+            ready, _, _ = select.select([i.fileno() for i in instances], [], [], 0.05)
+            for instance in instances:
+                if instance.fileno() in ready:
+                    instance.handle()
         return self.done
 
 

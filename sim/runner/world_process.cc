@@ -19,6 +19,7 @@
 #include <fleet/run_control_t.hpp>
 #include <fleet/world_state_t.hpp>
 
+#include "lcmtypes/transport/lanes.h"
 #include "lcmtypes/transport/lcm_connection.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "lcmtypes/transport/wall_clock.h"
@@ -90,7 +91,7 @@ class WorldProcess {
         options_(options),
         run_id_(options.run_id.empty() ? random_run_id() : options.run_id),
         world_(scenario),
-        lcm_(transport::open_lcm(options.lcm_url)) {
+        layout_{options.lanes} {
     const int n = world_.robot_count();
     agents_.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
@@ -101,15 +102,25 @@ class WorldProcess {
     }
     rays_.resize(static_cast<size_t>(n));
     exchange_ms_.reserve(static_cast<size_t>(scenario.stepping.max_time_s / scenario.stepping.dt_s) + 1);
-    lcm_->subscribe(transport::kHelloChannel, &WorldProcess::on_hello, this);
-    lcm_->subscribe("FLEET_COMMAND_[0-9]+", &WorldProcess::on_command, this);
+    control_ = &lcm_.at(layout_.control_url(options.lcm_url));
+    world_lane_ = &lcm_.at(layout_.world_url(options.lcm_url));
+    control_->subscribe(transport::kHelloChannel, &WorldProcess::on_hello, this);
+    for (int id = 0; id < n; ++id) {
+      const std::string url = layout_.robot_url(options.lcm_url, id);
+      const bool new_lane = std::find(lane_urls_.begin(), lane_urls_.end(), url) == lane_urls_.end();
+      robot_lane_.push_back(&lcm_.at(url));
+      if (new_lane) {
+        lane_urls_.push_back(url);
+        robot_lane_.back()->subscribe("FLEET_COMMAND_[0-9]+", &WorldProcess::on_command, this);
+      }
+    }
     started_us_ = transport::monotonic_us();
   }
 
   int run() {
-    std::printf("fleet-sim: run %s, scenario %s, %d robots, %s, lcm %s\n", run_id_.c_str(),
+    std::printf("fleet-sim: run %s, scenario %s, %d robots, %s, lcm %s, %d robot lanes\n", run_id_.c_str(),
                 scenario_.name.c_str(), world_.robot_count(), options_.lockstep ? "lockstep" : "realtime",
-                options_.lcm_url.c_str());
+                options_.lcm_url.c_str(), layout_.lanes);
     std::fflush(stdout);
     if (!wait_for_agents()) return finish("aborted");
     publish_control(fleet::run_control_t::START, -1, 0, "");
@@ -162,7 +173,7 @@ class WorldProcess {
         publish_control(fleet::run_control_t::ANNOUNCE, -1, 0, "");
         next_announce_us = now + static_cast<int64_t>(kAnnounceIntervalS * 1e6);
       }
-      lcm_->handleTimeout(20);
+      lcm_.handle_timeout(20);
     }
     return true;
   }
@@ -177,7 +188,7 @@ class WorldProcess {
       const int64_t now = transport::monotonic_us();
       if (now > deadline_us || transport::stop_requested()) return false;
       maybe_heartbeat(now);
-      lcm_->handleTimeout(20);
+      lcm_.handle_timeout(20);
     }
     return true;
   }
@@ -302,7 +313,7 @@ class WorldProcess {
       }
       maybe_heartbeat(now);
       const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
-      lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)));
+      lcm_.handle_timeout(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)));
     }
     if (timed) exchange_ms_.push_back(static_cast<float>(transport::monotonic_us() - start_us) * 1e-3f);
     for (int id = 0; id < world_.robot_count(); ++id) {
@@ -341,7 +352,7 @@ class WorldProcess {
     while (true) {
       const int64_t now = transport::monotonic_us();
       if (now >= next_period_us_) break;
-      lcm_->handleTimeout(static_cast<int>(std::max<int64_t>(1, (next_period_us_ - now) / 1000)));
+      lcm_.handle_timeout(static_cast<int>(std::max<int64_t>(1, (next_period_us_ - now) / 1000)));
     }
     const int64_t now = transport::monotonic_us();
     if (now - next_period_us_ > period_us) {
@@ -496,7 +507,7 @@ class WorldProcess {
     msg.goal_y_m = spec.goal_m.y();
     fill_rays(hits, msg.rays);
     msg.num_rays = static_cast<int32_t>(msg.rays.size());
-    lcm_->publish(transport::sensors_channel(id), &msg);
+    robot_lane_[static_cast<size_t>(id)]->publish(transport::sensors_channel(id), &msg);
   }
 
   void fill_rays(const std::vector<RayHit>& hits, std::vector<fleet::ray_reading_t>& out) const {
@@ -552,7 +563,7 @@ class WorldProcess {
       out.num_rays = static_cast<int32_t>(out.rays.size());
     }
     msg.num_robots = static_cast<int32_t>(msg.robots.size());
-    lcm_->publish(transport::kWorldChannel, &msg);
+    world_lane_->publish(transport::kWorldChannel, &msg);
   }
 
   void publish_event(int8_t kind, int robot_id, int8_t other_kind, int other_id, const std::string& text) {
@@ -566,7 +577,7 @@ class WorldProcess {
     msg.other_kind = other_kind;
     msg.other_id = other_id;
     msg.text = text;
-    lcm_->publish(transport::kEventsChannel, &msg);
+    control_->publish(transport::kEventsChannel, &msg);
   }
 
   void publish_control(int8_t kind, int robot_id, int32_t pid, const std::string& reason) {
@@ -576,6 +587,7 @@ class WorldProcess {
     msg.tick = tick_;
     msg.kind = kind;
     msg.num_robots = world_.robot_count();
+    msg.lanes = layout_.lanes;
     msg.robot_id = robot_id;
     msg.pid = pid;
     msg.reason = reason;
@@ -605,14 +617,19 @@ class WorldProcess {
       }
       msg.num_params = static_cast<int32_t>(msg.param_names.size());
     }
-    lcm_->publish(transport::kControlChannel, &msg);
+    control_->publish(transport::kControlChannel, &msg);
   }
 
   const Scenario& scenario_;
   ProcessOptions options_;
   std::string run_id_;
   World world_;
-  std::unique_ptr<lcm::LCM> lcm_;
+  transport::LaneLayout layout_;
+  transport::LcmGroup lcm_;
+  lcm::LCM* control_{};                  // hello, control, events
+  lcm::LCM* world_lane_{};               // FLEET_WORLD
+  std::vector<lcm::LCM*> robot_lane_;    // by robot id: its sensors and commands
+  std::vector<std::string> lane_urls_;
   std::vector<AgentSlot> agents_;
   std::vector<RobotMetrics> metrics_;
   std::vector<SensorNoise> noise_;

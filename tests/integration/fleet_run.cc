@@ -57,7 +57,8 @@ FleetRun::~FleetRun() {
 void FleetRun::start() {
   const std::string ready = dir_ + "/logs/logger.ready";
   std::vector<std::string> logger = spec_.world_prefix;
-  for (const std::string& a : {logger_binary(), std::string("--lcm-url"), url_, std::string("--ready-file"), ready,
+  for (const std::string& a : {logger_binary(), std::string("--lcm-url"), url_, std::string("--lanes"),
+                               std::to_string(spec_.lanes), std::string("--ready-file"), ready,
                                std::string("--until-run-end"), log_path()}) {
     logger.push_back(a);
   }
@@ -76,7 +77,8 @@ void FleetRun::start_world() {
   std::vector<std::string> argv = spec_.world_prefix;
   for (const std::string& a : {sim_binary(), std::string("--scenario"), scenario_file(spec_.scenario),
                                std::string("--lcm-url"), url_, std::string("--run-id"), run_id_,
-                               std::string("--summary"), dir_ + "/summary.json"}) {
+                               std::string("--summary"), dir_ + "/summary.json", std::string("--lanes"),
+                               std::to_string(spec_.lanes)}) {
     argv.push_back(a);
   }
   if (spec_.agents > 0) {

@@ -27,6 +27,7 @@ struct RunSpec {
   double timeout_s{240.0};
   std::string agent_program;              // empty: fleet-agent
   std::string lcm_url;                    // empty: a private udpm port with ttl=0
+  int lanes{0};                           // fleet-sim / fleet-logger --lanes
   std::vector<std::string> world_prefix;  // e.g. {"ip", "netns", "exec", "hostA"} for logger and world
   std::vector<std::string> agent_prefix;  // the same for the agents
 };

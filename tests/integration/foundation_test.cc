@@ -106,5 +106,22 @@ TEST(Foundation, SameSeedGivesIdenticalWorldSequences) {
   EXPECT_TRUE(second.leftovers().empty());
 }
 
+TEST(Foundation, LanesChangeTheTrafficNotTheRun) {
+  RunSpec spec{"circle_8", 8, {"--max-time", "20"}};
+  FleetRun one_url("lanes_none", spec);
+  one_url.start();
+  ASSERT_EQ(one_url.finish(), 0);
+  spec.lanes = 8;  // one UDP port per robot: each agent hears only its own robot
+  FleetRun lanes("lanes_eight", spec);
+  lanes.start();
+  ASSERT_EQ(lanes.finish(), 0);
+  const auto a = world_frames(one_url.log_path());
+  const auto b = world_frames(lanes.log_path());
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
+  EXPECT_TRUE(one_url.leftovers().empty());
+  EXPECT_TRUE(lanes.leftovers().empty());
+}
+
 }  // namespace
 }  // namespace fleet::testing

@@ -93,7 +93,8 @@ int Child::terminate(double grace_s) {
 std::string unique_lcm_url() {
   static std::atomic<int> counter{0};
   const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-  const int port = 20000 + static_cast<int>((static_cast<long long>(getpid()) * 7919 + counter++ * 104729 + now) % 40000);
+  // Room above the port for a run's lanes (fleet-sim --lanes).
+  const int port = 20000 + static_cast<int>((static_cast<long long>(getpid()) * 7919 + counter++ * 104729 + now) % 39000);
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=8388608";
 }
 

@@ -9,12 +9,15 @@
 namespace fleet::testing {
 namespace {
 
-TEST(PythonAgent, DrivesItsRobotToTheGoal) {
+class PythonAgent : public ::testing::TestWithParam<int> {};
+
+TEST_P(PythonAgent, DrivesItsRobotToTheGoal) {
   const std::string python = std::string(FLEET_BINARY_DIR) + "/pyenv/bin/python";
   ASSERT_TRUE(std::filesystem::exists(python)) << python << " is missing: tools/fleet setup creates it";
   RunSpec spec{"empty"};
+  spec.lanes = GetParam();
   spec.skip_agents = {0};  // the world waits for the external agent's hello
-  FleetRun run("python_agent", spec);
+  FleetRun run("python_agent_lanes" + std::to_string(GetParam()), spec);
   run.start();
   Child agent({python, std::string(FLEET_SOURCE_DIR) + "/agent/examples/python_agent.py", "--id", "0",
                "--lcm-url", run.url()},
@@ -26,6 +29,8 @@ TEST(PythonAgent, DrivesItsRobotToTheGoal) {
   EXPECT_TRUE(summary["robots"][0]["reached_goal"].get<bool>());
   EXPECT_TRUE(run.leftovers().empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(OneUrlAndLanes, PythonAgent, ::testing::Values(0, 3));
 
 }  // namespace
 }  // namespace fleet::testing

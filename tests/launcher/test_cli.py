@@ -68,9 +68,6 @@ class UsageErrors(LauncherTestCase):
         self.assert_usage_error(self.run_args("--video"), "fleet-render is not built")
         self.assert_usage_error(["render", "x.lcmlog"], "fleet-render is not built")
 
-    def test_not_yet_implemented(self):
-        self.assert_usage_error(["bench", "--quick"], "bench: not yet implemented")
-
     def test_commands_without_arguments_refuse_them(self):
         for command in ("setup", "demo", "scenarios"):
             with self.subTest(command=command):

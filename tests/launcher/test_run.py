@@ -74,7 +74,7 @@ class RunCompletes(LauncherTestCase):
         render = self.recorded("render")
         self.assertEqual(render, [str(self.out / "run.lcmlog"), "--out",
                                   str(self.out / "video.mp4"), "--paths",
-                                  str(self.out / "paths.png")])
+                                  str(self.out / "paths.png"), "--speed", "1"])
         self.assertTrue((self.out / "video.mp4").is_file())
 
     def test_stale_summary_of_an_earlier_run_is_not_reported(self):

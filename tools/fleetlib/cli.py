@@ -120,6 +120,18 @@ def _non_negative_float(text):
     return value
 
 
+def _lanes(text):
+    if text == "auto":
+        return text
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected auto or a number 0..4096, got '{text}'") from None
+    if not 0 <= value <= 4096:
+        raise argparse.ArgumentTypeError(f"expected auto or a number 0..4096, got '{text}'")
+    return value
+
+
 def _run_id(text):
     if not text or any(c not in "0123456789abcdefABCDEF" for c in text):
         raise argparse.ArgumentTypeError(f"expected hex characters, got '{text}'")
@@ -157,6 +169,9 @@ def make_run_parser():
                         help="with --video: play X times faster than simulated time (default 1)")
     parser.add_argument("--lcm-url", metavar="URL",
                         help="LCM URL (default: a fresh udpm://239.255.76.67:PORT?ttl=0 per run)")
+    parser.add_argument("--lanes", type=_lanes, default="auto", metavar="K|auto",
+                        help="spread the robots' traffic over K more UDP ports so each agent hears "
+                             "only its own robot (auto: one per robot above 4 robots, else 0)")
     parser.add_argument("--external", type=_non_negative_int, action="append", default=[],
                         metavar="ID", help="do not start the agent of robot ID (you start it; "
                                            "the command is printed); repeatable")

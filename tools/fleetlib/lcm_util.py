@@ -7,7 +7,7 @@ import time
 import urllib.parse
 
 LCM_GROUP = "239.255.76.67"
-PORT_RANGE = (20000, 60000)
+PORT_RANGE = (20000, 55000)  # room above for a run's lanes (fleet-sim --lanes, up to 4096)
 
 
 def fresh_lcm_url(rng=None):

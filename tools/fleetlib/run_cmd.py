@@ -52,6 +52,17 @@ def parse_check_output(text):
     return info
 
 
+AUTO_LANES_ABOVE = 4  # robots: with more, each robot gets a UDP port of its own
+
+
+def lanes_for(lanes, robots):
+    """--lanes K, or auto: one lane per robot above AUTO_LANES_ABOVE robots (the remedy for the
+    N^2 cost of every process receiving every robot's packets on one port)."""
+    if lanes == "auto":
+        return robots if robots > AUTO_LANES_ABOVE else 0
+    return int(lanes)
+
+
 def scenario_overrides(args):
     """fleet-sim flags that change the scenario's moving obstacles (run --moving, --obstacle-speed)."""
     argv = []
@@ -164,6 +175,7 @@ class Run:
         self.warnings = []
         self.reported = set()  # children whose failure is already in failures
         self.logger = None
+        self.lanes = 0
         self.sim = None
         self.agents = []
         self.sim_buffer = b""
@@ -192,7 +204,8 @@ class Run:
         ready = logs_dir / "logger.ready"
         if ready.exists():
             ready.unlink()
-        argv = [exe, "--lcm-url", url, "--ready-file", str(ready), "--until-run-end", str(log_path)]
+        argv = [exe, "--lcm-url", url, "--lanes", str(self.lanes), "--ready-file", str(ready),
+                "--until-run-end", str(log_path)]
         self.logger = self.sup.start("logger", argv, logs_dir / "logger.log")
         self.wait_logger_ready(url, ready)
 
@@ -219,7 +232,7 @@ class Run:
         if args.max_time is not None:
             argv += ["--max-time", f"{args.max_time:g}"]
         argv += scenario_overrides(args)
-        argv += ["--lcm-url", self.url, "--run-id", self.run_id]
+        argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
         if args.controller:
             argv += ["--controller", args.controller]
         argv += ["--summary", str(summary_path)]
@@ -498,6 +511,7 @@ def run_command(paths, args):
     run = Run(paths, args)
     run.url = args.lcm_url or lcm_util.fresh_lcm_url()
     run.run_id = args.run_id or lcm_util.new_run_id()
+    run.lanes = lanes_for(getattr(args, "lanes", "auto"), robots)
     max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
     run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
     agent_ids = [] if args.world_only else [i for i in range(robots) if i not in external]

@@ -1,0 +1,60 @@
+#include "lcmtypes/transport/lanes.h"
+
+#include <stdexcept>
+
+#include "lcmtypes/transport/lcm_connection.h"
+
+namespace fleet::transport {
+
+std::string lane_url(const std::string& base_url, int offset) {
+  const std::string scheme = "udpm://";
+  if (base_url.rfind(scheme, 0) != 0 || offset == 0) return base_url;
+  const size_t host_start = scheme.size();
+  const size_t query = base_url.find('?', host_start);
+  const std::string address = base_url.substr(host_start, query == std::string::npos ? std::string::npos : query - host_start);
+  const std::string rest = query == std::string::npos ? "" : base_url.substr(query);
+  const size_t colon = address.rfind(':');
+  const std::string host = colon == std::string::npos ? address : address.substr(0, colon);
+  int port = 7667;  // LCM's default
+  if (colon != std::string::npos) {
+    try {
+      port = std::stoi(address.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("bad port in LCM URL '" + base_url + "'");
+    }
+  }
+  if (port + offset > 65535) throw std::invalid_argument("LCM URL '" + base_url + "' has no room for its lanes");
+  return scheme + host + ":" + std::to_string(port + offset) + rest;
+}
+
+std::vector<std::string> LaneLayout::all_urls(const std::string& base) const {
+  std::vector<std::string> urls{control_url(base)};
+  if (lanes > 0) {
+    urls.push_back(world_url(base));
+    for (int lane = 0; lane < lanes; ++lane) urls.push_back(lane_url(base, 2 + lane));
+  }
+  return urls;
+}
+
+lcm::LCM& LcmGroup::at(const std::string& url) {
+  for (size_t i = 0; i < urls_.size(); ++i) {
+    if (urls_[i] == url) return *instances_[i];
+  }
+  instances_.push_back(open_lcm(url));
+  urls_.push_back(url);
+  fds_.push_back({instances_.back()->getFileno(), POLLIN, 0});
+  return *instances_.back();
+}
+
+int LcmGroup::handle_timeout(int timeout_ms) {
+  if (instances_.size() == 1) return instances_[0]->handleTimeout(timeout_ms);
+  const int ready = poll(fds_.data(), fds_.size(), timeout_ms);
+  if (ready <= 0) return ready;
+  int handled = 0;
+  for (size_t i = 0; i < fds_.size(); ++i) {
+    if ((fds_[i].revents & POLLIN) != 0 && instances_[i]->handle() == 0) ++handled;
+  }
+  return handled;
+}
+
+}  // namespace fleet::transport
