@@ -4,15 +4,19 @@
 // subscription queue of 30 messages and drops messages when a lockstep world
 // publishes in bursts faster than it is scheduled; here the queue is
 // unbounded and the kernel receive buffer is the URL's recv_buf_size.
+#include <poll.h>
+
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <fleet/fleet_event_t.hpp>
 #include <lcm/lcm.h>
 
 #include "lcmtypes/transport/cli_flags.h"
+#include "lcmtypes/transport/lanes.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "lcmtypes/transport/wall_clock.h"
 
@@ -25,6 +29,8 @@ while the machine keeps up on average.
 
   --lcm-url URL       LCM provider to record (udpm://...; add recv_buf_size=N
                       to size the kernel receive buffer for bursts)
+  --lanes K           also record the run's K robot lanes and its world lane
+                      (the ports after URL's; see fleet-sim --lanes)
   --channel REGEX     only channels matching REGEX (default .*)
   --ready-file PATH   create PATH once subscribed (a readiness handshake)
   --until-run-end     exit by itself once the run's FLEET_EVENTS run end is
@@ -69,7 +75,7 @@ void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
 }
 
 int do_main(int argc, char** argv) {
-  fleet::transport::CliFlags flags({"lcm-url", "channel", "ready-file", "flush-ms", "idle-exit"}, {"until-run-end", "help"});
+  fleet::transport::CliFlags flags({"lcm-url", "channel", "ready-file", "flush-ms", "idle-exit", "lanes"}, {"until-run-end", "help"});
   flags.parse(argc, argv, true);
   if (flags.has("help")) {
     std::cout << kUsage;
@@ -87,15 +93,33 @@ int do_main(int argc, char** argv) {
     std::fprintf(stderr, "fleet-logger: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
     return 1;
   }
-  lcm_t* lcm = lcm_create(url->c_str());
-  if (lcm == nullptr) {
-    std::fprintf(stderr, "fleet-logger: cannot open LCM on '%s'\n", url->c_str());
-    lcm_eventlog_destroy(recorder.log);
-    return 1;
+  const fleet::transport::LaneLayout layout{static_cast<int>(flags.get_int("lanes").value_or(0))};
+  std::vector<lcm_t*> lcms;
+  std::vector<pollfd> fds;
+  for (const std::string& lane : layout.all_urls(*url)) {
+    lcm_t* lcm = lcm_create(lane.c_str());
+    if (lcm == nullptr) {
+      std::fprintf(stderr, "fleet-logger: cannot open LCM on '%s'\n", lane.c_str());
+      for (lcm_t* open : lcms) lcm_destroy(open);
+      lcm_eventlog_destroy(recorder.log);
+      return 1;
+    }
+    lcm_subscription_t* subscription =
+        lcm_subscribe(lcm, flags.get_or("channel", ".*").c_str(), &on_message, &recorder);
+    lcm_subscription_set_queue_capacity(subscription, 0);  // 0: unbounded, never drop
+    lcms.push_back(lcm);
+    fds.push_back({lcm_get_fileno(lcm), POLLIN, 0});
   }
-  lcm_subscription_t* subscription =
-      lcm_subscribe(lcm, flags.get_or("channel", ".*").c_str(), &on_message, &recorder);
-  lcm_subscription_set_queue_capacity(subscription, 0);  // 0: unbounded, never drop
+  // Waits up to timeout_ms on every lane; handles each lane that has a message.
+  const auto handle_timeout = [&lcms, &fds](int timeout_ms) {
+    const int ready = poll(fds.data(), fds.size(), timeout_ms);
+    if (ready <= 0) return ready;
+    int handled = 0;
+    for (size_t i = 0; i < fds.size(); ++i) {
+      if ((fds[i].revents & POLLIN) != 0 && lcm_handle(lcms[i]) == 0) ++handled;
+    }
+    return handled;
+  };
   fleet::transport::install_stop_handlers();
   if (const auto ready = flags.get("ready-file")) {
     if (FILE* f = std::fopen(ready->c_str(), "w")) std::fclose(f);
@@ -106,7 +130,7 @@ int do_main(int argc, char** argv) {
   int64_t next_flush_us = fleet::transport::monotonic_us() + flush_us;
   int64_t last_message_us = 0;
   while (!fleet::transport::stop_requested() && !recorder.write_failed) {
-    const int got = lcm_handle_timeout(lcm, recorder.run_end_seen ? 200 : 50);
+    const int got = handle_timeout(recorder.run_end_seen ? 200 : 50);
     if (got == 0 && until_run_end && recorder.run_end_seen) break;  // quiet after the end
     if (got < 0) break;
     const int64_t now = fleet::transport::monotonic_us();
@@ -121,9 +145,9 @@ int do_main(int argc, char** argv) {
     }
   }
   // Take what is already queued before closing.
-  while (!recorder.write_failed && lcm_handle_timeout(lcm, 0) > 0) {
+  while (!recorder.write_failed && handle_timeout(0) > 0) {
   }
-  lcm_destroy(lcm);
+  for (lcm_t* lcm : lcms) lcm_destroy(lcm);
   lcm_eventlog_destroy(recorder.log);
   if (recorder.write_failed) {
     std::fprintf(stderr, "fleet-logger: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
