@@ -3,7 +3,7 @@ add_library(fleet_test_harness STATIC process_harness.cc fleet_run.cc)
 target_include_directories(fleet_test_harness PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fleet_test_harness PUBLIC
   FLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEET_BINARY_DIR="${PROJECT_BINARY_DIR}")
-target_link_libraries(fleet_test_harness PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(fleet_test_harness PUBLIC nlohmann_json::nlohmann_json fleet_logreader fleet_lcmtypes)
 fleet_warnings(fleet_test_harness)
 
 add_executable(fleet-scripted-agent scripted_agent.cc)

@@ -3,6 +3,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <fleet/world_state_t.hpp>
+
+#include "tools/log/log_reader.h"
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -22,6 +26,17 @@ std::string test_scenario(const std::string& name) {
   return std::string(FLEET_SOURCE_DIR) + "/tests/integration/scenarios/" + name + ".yaml";
 }
 std::string scripted_agent_binary() { return std::string(FLEET_BINARY_DIR) + "/tests/integration/fleet-scripted-agent"; }
+
+std::vector<std::vector<uint8_t>> world_frames_without_run_id(const std::string& log_path) {
+  std::vector<std::vector<uint8_t>> frames;
+  for (fleet::world_state_t msg : log::read_channel<fleet::world_state_t>(log_path, "FLEET_WORLD")) {
+    msg.run_id.clear();
+    std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
+    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    frames.push_back(std::move(bytes));
+  }
+  return frames;
+}
 
 FleetRun::FleetRun(const std::string& name, RunSpec spec) : spec_(std::move(spec)) {
   dir_ = fresh_dir(name);

@@ -2,6 +2,7 @@
 // fleet-agent processes on a private LCM URL, as the launcher starts them.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct RunSpec {
   std::vector<std::string> world_prefix;  // e.g. {"ip", "netns", "exec", "hostA"} for logger and world
   std::vector<std::string> agent_prefix;  // the same for the agents
 };
+
+// Every FLEET_WORLD message of a log re-encoded without its run id, which is
+// the only field that differs between two runs of the same scenario and seed.
+std::vector<std::vector<uint8_t>> world_frames_without_run_id(const std::string& log_path);
 
 // A scenario file of the tests' own (tests/integration/scenarios/NAME.yaml).
 std::string test_scenario(const std::string& name);

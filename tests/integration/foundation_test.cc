@@ -23,19 +23,6 @@ void expect_reached_without_collision(const nlohmann::json& summary) {
   }
 }
 
-// Re-encodes every FLEET_WORLD message without its run id, which is the only
-// field that differs between two runs of the same scenario and seed.
-std::vector<std::vector<uint8_t>> world_frames(const std::string& log) {
-  std::vector<std::vector<uint8_t>> frames;
-  for (fleet::world_state_t msg : log::read_channel<fleet::world_state_t>(log, "FLEET_WORLD")) {
-    msg.run_id.clear();
-    std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
-    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    frames.push_back(std::move(bytes));
-  }
-  return frames;
-}
-
 void expect_one_world_message_per_tick(const FleetRun& run) {
   const auto frames = log::read_channel<fleet::world_state_t>(run.log_path(), "FLEET_WORLD");
   const int64_t ticks = run.summary()["ticks"].get<int64_t>();
@@ -97,8 +84,8 @@ TEST(Foundation, SameSeedGivesIdenticalWorldSequences) {
   FleetRun second("determinism_b", spec);
   second.start();
   ASSERT_EQ(second.finish(), 0);
-  const auto a = world_frames(first.log_path());
-  const auto b = world_frames(second.log_path());
+  const auto a = world_frames_without_run_id(first.log_path());
+  const auto b = world_frames_without_run_id(second.log_path());
   ASSERT_GT(a.size(), 100u);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
@@ -115,8 +102,8 @@ TEST(Foundation, LanesChangeTheTrafficNotTheRun) {
   FleetRun lanes("lanes_eight", spec);
   lanes.start();
   ASSERT_EQ(lanes.finish(), 0);
-  const auto a = world_frames(one_url.log_path());
-  const auto b = world_frames(lanes.log_path());
+  const auto a = world_frames_without_run_id(one_url.log_path());
+  const auto b = world_frames_without_run_id(lanes.log_path());
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
   EXPECT_TRUE(one_url.leftovers().empty());

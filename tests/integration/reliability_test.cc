@@ -18,17 +18,6 @@
 namespace fleet::testing {
 namespace {
 
-std::vector<std::vector<uint8_t>> world_frames(const std::string& log) {
-  std::vector<std::vector<uint8_t>> frames;
-  for (fleet::world_state_t msg : log::read_channel<fleet::world_state_t>(log, "FLEET_WORLD")) {
-    msg.run_id.clear();
-    std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
-    msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-    frames.push_back(std::move(bytes));
-  }
-  return frames;
-}
-
 TEST(Reliability, AFrozenAgentIsRetriedAndNoTickIsAppliedTwiceOrSkipped) {
   RunSpec spec{"l_shape", 1, {"--max-time", "20", "--deadline-ms", "3000", "--lost-timeout", "5"}};
   FleetRun reference("frozen_reference", spec);
@@ -47,8 +36,8 @@ TEST(Reliability, AFrozenAgentIsRetriedAndNoTickIsAppliedTwiceOrSkipped) {
   EXPECT_EQ(robot["missed_deadlines"], 0) << robot.dump();
   EXPECT_EQ(robot["status"], reference.summary()["robots"][0]["status"]);
   // Retries change nothing: the same frames as the undisturbed run, one per tick.
-  const auto a = world_frames(reference.log_path());
-  const auto b = world_frames(run.log_path());
+  const auto a = world_frames_without_run_id(reference.log_path());
+  const auto b = world_frames_without_run_id(run.log_path());
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "tick " << i;
   EXPECT_TRUE(run.leftovers().empty());

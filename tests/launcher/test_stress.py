@@ -1,15 +1,31 @@
-"""`tools/fleet stress`: the pure sweep parts (plan, rows, table, CSV, PNG) and whole sweeps
-against the fake world and agents."""
+"""`tools/fleet stress`: the pure sweep parts (plan, rows, cells, table, CSV, progress, PNG),
+whole sweeps against the fake world and agents, and one small sweep with the real fleet-sim and
+fleet-agent of the build tree (FLEET_TEST_BUILD_DIR, set by ctest; else build/), skipped while
+they are not built."""
 
 import csv
 import io
+import os
+import pty
+import re
+import shutil
 import signal
 import struct
+import subprocess
+import sys
+import tempfile
 import unittest
 import zlib
+from pathlib import Path
 
-from launcher_support import LauncherTestCase, processes_mentioning
+from launcher_support import FLEET, ROOT, LauncherTestCase, processes_mentioning
 from fleetlib import png, stress
+
+REAL_BUILD = Path(os.environ.get("FLEET_TEST_BUILD_DIR") or ROOT / "build")
+REAL_NEEDED = [REAL_BUILD / "sim" / "fleet-sim", REAL_BUILD / "agent" / "fleet-agent",
+               REAL_BUILD / "tools" / "logger" / "fleet-logger",
+               REAL_BUILD / "tools" / "logcheck" / "fleet-logcheck",
+               ROOT / "scenarios" / "crowd.yaml"]
 
 
 def decode_png(data):
@@ -31,9 +47,23 @@ def decode_png(data):
     return width, height, [raw[y * stride + 1:(y + 1) * stride] for y in range(height)]
 
 
+def colors_in(rows):
+    """Every distinct RGB colour of a decoded image."""
+    found = set()
+    for row in rows:
+        found.update(tuple(row[i:i + 3]) for i in range(0, len(row), 3))
+    return found
+
+
 ROBOT = {"status": "reached", "reached_goal": True, "time_to_goal_s": 10.0,
          "path_length_m": 30.0, "straight_line_m": 20.0, "min_clearance_m": 0.5,
          "collisions": {"static": 1, "moving": 2, "robot": 0}, "missed_deadlines": 1}
+
+
+def summary_of(outcome, robots, sim_time_s=60.0, rtf=20.0):
+    return {"scenario": "crowd", "mode": "lockstep", "controller": "fleet", "outcome": outcome,
+            "ticks": int(sim_time_s * 60), "sim_time_s": sim_time_s, "wall_time_s": 3.0,
+            "real_time_factor": rtf, "robots": robots}
 
 
 class SweepParts(unittest.TestCase):
@@ -45,64 +75,161 @@ class SweepParts(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "--moving 'a': expected a comma-separated"):
             stress.parse_count_list("a", "--moving", 0)
 
+    def test_speed_lists(self):
+        self.assertEqual(stress.parse_speed_list("1.5, 0.5,1.5"), [0.5, 1.5])
+        for bad, message in (("x", "expected a comma-separated list of speeds"),
+                             ("-1", "finite number >= 0"), ("inf", "finite number >= 0"),
+                             ("1,,2", "expected a comma-separated")):
+            with self.subTest(bad=bad), self.assertRaisesRegex(ValueError, message):
+                stress.parse_speed_list(bad)
+
     def test_plan_covers_every_combination_once(self):
-        plan = stress.plan_runs([1, 2], [0, 5, 10], 3)
+        plan = stress.plan_runs([1, 2], [0, 5, 10], [None], 3)
         self.assertEqual(len(plan), 18)
         self.assertEqual(len(set(plan)), 18)
-        self.assertEqual(plan[0], (1, 0, 1))
-        self.assertEqual(stress.run_name(2, 10, 3), "a2_m10_s3")
-
-    def test_generated_scenario_names_its_counts(self):
-        text = stress.scenario_yaml(25, 90)
-        self.assertIn("count: 25\n", text)
-        self.assertIn("max_time_s: 90\n", text)
-        self.assertIn("name: stress_m25\n", text)
+        self.assertEqual(plan[0], stress.RunSpec(1, 0, None, 1))
+        with_speeds = stress.plan_runs([1], [0, 5], [0.5, 1.0], 2)
+        self.assertEqual(len(set(with_speeds)), 8)
+        self.assertEqual(stress.run_name(stress.RunSpec(2, 10, None, 3)), "a2_m10_s3")
+        self.assertEqual(stress.run_name(stress.RunSpec(2, 10, 1.5, 3)), "a2_m10_v1.5_s3")
+        names = {stress.run_name(s) for s in with_speeds}
+        self.assertEqual(len(names), 8)
 
     def test_result_row_from_a_summary(self):
-        summary = {"outcome": "timeout", "ticks": 60, "sim_time_s": 1.0, "wall_time_s": 0.1,
-                   "real_time_factor": 10.0,
-                   "robots": [dict(ROBOT, id=0),
-                              dict(ROBOT, id=1, reached_goal=False, status="stuck",
-                                   time_to_goal_s=None, min_clearance_m=0.1)]}
-        row = stress.result_row(2, 5, 1, 0, summary, "d")
-        self.assertEqual((row["robots"], row["reached"], row["success_rate"]), (2, 1, 0.5))
+        summary = summary_of("timeout", [
+            dict(ROBOT, id=0),
+            dict(ROBOT, id=1, reached_goal=False, status="stuck", time_to_goal_s=None,
+                 min_clearance_m=0.1)])
+        row = stress.result_row(stress.RunSpec(2, 5, 1.5, 1), 0, summary, "d", "file_stem")
+        self.assertEqual((row["scenario"], row["mode"], row["controller"]),
+                         ("crowd", "lockstep", "fleet"))
+        self.assertEqual((row["agents"], row["moving"], row["speed_mps"], row["seed"]),
+                         (2, 5, 1.5, 1))
+        self.assertEqual((row["robots"], row["reached"], row["outcome"]), (2, 1, "timeout"))
         self.assertEqual(row["mean_time_to_goal_s"], 10.0)
-        self.assertEqual(row["mean_path_ratio"], 1.5)
         self.assertEqual(row["min_clearance_m"], 0.1)
-        self.assertEqual((row["collisions_static"], row["collisions_moving"]), (2, 4))
+        self.assertEqual((row["collisions_static"], row["collisions_moving"],
+                          row["collisions_robot"]), (2, 4, 0))
         self.assertEqual((row["missed_deadlines"], row["stuck"]), (2, 1))
-        empty = stress.result_row(2, 5, 2, 1, None, "d")
-        self.assertEqual((empty["outcome"], empty["robots"], empty["success_rate"]),
-                         ("none", 0, 0.0))
+        self.assertEqual((row["ticks"], row["sim_time_s"], row["real_time_factor"]),
+                         (3600, 60.0, 20.0))
+        empty = stress.result_row(stress.RunSpec(2, 5, None, 2), 1, None, "d", "file_stem")
+        self.assertEqual((empty["scenario"], empty["outcome"], empty["robots"],
+                          empty["sim_time_s"], empty["exit_code"]),
+                         ("file_stem", "none", 0, None, 1))
 
-    def test_csv_and_aggregate_and_table(self):
-        summary = {"outcome": "all_reached", "robots": [dict(ROBOT, id=0)],
-                   "real_time_factor": 20.0}
-        rows = [stress.result_row(1, 0, 1, 0, summary, "a"),
-                stress.result_row(1, 0, 2, 1, None, "b")]
+    def test_result_row_ignores_malformed_fields(self):
+        summary = {"outcome": "timeout", "sim_time_s": "soon", "robots": [
+            "junk", {"reached_goal": "yes", "collisions": [1], "missed_deadlines": True}]}
+        row = stress.result_row(stress.RunSpec(1, 0, None, 1), 0, summary, "d", "s")
+        self.assertEqual((row["robots"], row["reached"], row["collisions_moving"],
+                          row["missed_deadlines"], row["sim_time_s"]), (1, 0, 0, 0, None))
+
+    def test_csv_has_a_row_per_run_with_the_summary_fields(self):
+        rows = [stress.result_row(stress.RunSpec(1, 0, None, 1), 0,
+                                  summary_of("all_reached", [dict(ROBOT, id=0)]), "a", "s"),
+                stress.result_row(stress.RunSpec(1, 0, 0.5, 2), 1, None, "b", "s")]
         parsed = list(csv.DictReader(io.StringIO(stress.csv_text(rows))))
+        self.assertEqual(len(parsed), 2)
         self.assertEqual(list(parsed[0]), stress.CSV_FIELDS)
-        self.assertEqual((parsed[0]["success_rate"], parsed[1]["outcome"]), ("1", "none"))
-        cells = stress.aggregate(rows)
-        cell = cells[(1, 0)]
-        self.assertEqual((cell["runs"], cell["failed_runs"], cell["success_rate"]), (2, 1, 1.0))
-        self.assertEqual(cell["collisions_per_run"], 1.5)
-        table = stress.format_table(cells)
-        self.assertEqual(table[1].split(), ["1", "0", "2", "1", "100%", "10.0", "1.5", "0.50",
-                                            "20.0"])
+        for field in ("scenario", "seed", "mode", "controller", "agents", "moving", "speed_mps",
+                      "outcome", "ticks", "sim_time_s", "wall_time_s", "real_time_factor",
+                      "reached", "collisions_static", "collisions_moving", "collisions_robot",
+                      "missed_deadlines", "mean_time_to_goal_s", "exit_code", "run_dir"):
+            self.assertIn(field, stress.CSV_FIELDS)
+        self.assertEqual((parsed[0]["outcome"], parsed[0]["speed_mps"], parsed[0]["sim_time_s"]),
+                         ("all_reached", "", "60"))
+        self.assertEqual((parsed[1]["outcome"], parsed[1]["speed_mps"], parsed[1]["exit_code"],
+                          parsed[1]["ticks"]), ("none", "0.5", "1", ""))
 
-    def test_plot_colours_cells_by_success(self):
-        good = {"runs": 1, "failed_runs": 0, "success_rate": 1.0, "collisions_per_run": 0.0}
-        bad = dict(good, success_rate=0.0)
-        canvas = stress.plot({(1, 0): good, (1, 10): bad}, [1], [0, 10])
+    def test_cells_and_table(self):
+        two = [dict(ROBOT, id=0), dict(ROBOT, id=1, time_to_goal_s=20.0)]
+        missed = [dict(ROBOT, id=0), dict(ROBOT, id=1, reached_goal=False, time_to_goal_s=None)]
+        rows = [
+            # 2 robots x 1 min and 2 robots x 2 min: 12 hits over 6 robot-minutes.
+            stress.result_row(stress.RunSpec(2, 5, None, 1), 0,
+                              summary_of("all_reached", two, 60.0, 10.0), "a", "s"),
+            stress.result_row(stress.RunSpec(2, 5, None, 2), 0,
+                              summary_of("timeout", missed, 120.0, 30.0), "b", "s"),
+            stress.result_row(stress.RunSpec(2, 5, 1.0, 1), 1, None, "c", "s"),
+        ]
+        cells = stress.aggregate(rows)
+        self.assertEqual(list(cells), [(2, 5, None), (2, 5, 1.0)])
+        cell = cells[(2, 5, None)]
+        self.assertEqual((cell["runs"], cell["failed_runs"]), (2, 0))
+        self.assertEqual(cell["success_rate"], 0.5)
+        self.assertEqual(cell["reached_fraction"], 0.75)
+        self.assertAlmostEqual(cell["collisions_per_robot_min"], 2.0)
+        self.assertAlmostEqual(cell["mean_time_to_goal_s"], 40.0 / 3)  # 10, 20 and 10 s
+        self.assertEqual(cell["real_time_factor"], 20.0)
+        failed = cells[(2, 5, 1.0)]
+        self.assertEqual((failed["failed_runs"], failed["success_rate"],
+                          failed["collisions_per_robot_min"], failed["mean_time_to_goal_s"]),
+                         (1, 0.0, None, None))
+        table = stress.format_table(cells)
+        self.assertEqual(table[0].split(), stress.TABLE_HEADER)
+        self.assertEqual(table[1].split(), ["2", "5", "-", "2", "0", "50%", "75%", "2.00",
+                                            "13.3", "20.0"])
+        self.assertEqual(table[2].split(), ["2", "5", "1", "1", "1", "0%", "0%", "-", "-", "-"])
+
+    def test_progress_text(self):
+        self.assertEqual(stress.progress_text(0, 4, 0, 2, 5.0, width=8),
+                         "[........] 0/4 runs, 0 failed, 2 running, elapsed 0:05, eta ?")
+        self.assertEqual(stress.progress_text(1, 4, 1, 2, 30.0, width=8),
+                         "[##......] 1/4 runs, 1 failed, 2 running, elapsed 0:30, eta 1:30")
+        self.assertEqual(stress.progress_text(4, 4, 0, 0, 3725.0, width=0),
+                         "4/4 runs, 0 failed, 0 running, elapsed 1:02:05, eta 0:00")
+
+    def test_nice_ticks(self):
+        self.assertEqual(stress.nice_ticks(3.7), [0.0, 1.0, 2.0, 3.0, 4.0])
+        self.assertEqual(stress.nice_ticks(8.0), [0.0, 2.0, 4.0, 6.0, 8.0])
+        self.assertEqual(stress.nice_ticks(0.013), [0.0, 0.005, 0.01, 0.015])
+        self.assertEqual(stress.nice_ticks(0.0), [0.0, 1.0])
+
+    def test_plot_draws_a_line_per_agent_count_in_both_panels(self):
+        cell = {"runs": 1, "failed_runs": 0, "reached_fraction": 1.0,
+                "mean_time_to_goal_s": 1.0, "real_time_factor": 1.0}
+        cells = {(1, 0, None): dict(cell, success_rate=1.0, collisions_per_robot_min=0.0),
+                 (1, 10, None): dict(cell, success_rate=0.5, collisions_per_robot_min=4.0),
+                 (4, 0, None): dict(cell, success_rate=0.0, collisions_per_robot_min=2.0),
+                 (4, 10, None): dict(cell, success_rate=0.0, collisions_per_robot_min=None)}
+        canvas = stress.plot(cells)
         width, height, rows = decode_png(canvas.to_png())
         self.assertEqual((width, height), (canvas.width, canvas.height))
-        # Cell corners (inside the 2 px gap, away from the text).
-        top, left, cell_w = 80, 110, 110
-        green = tuple(rows[top + 5][(left + 5) * 3:(left + 5) * 3 + 3])
-        red = tuple(rows[top + 5][(left + cell_w + 5) * 3:(left + cell_w + 5) * 3 + 3])
-        self.assertEqual(green, (50, 200, 60))
-        self.assertEqual(red, (220, 60, 60))
+        blue, red = stress.PALETTE[0], stress.PALETTE[1]
+        self.assertTrue({blue, red} <= colors_in(rows))
+        left, top, pad = stress.MARGIN_LEFT, stress.MARGIN_TOP, 20
+        x0 = left + pad
+        x1 = left + stress.PANEL_W - pad
+        bottom = top + stress.PANEL_H
+        # Success panel: 1 robot from 100 % at 0 to 50 % at 10, 4 robots flat at 0 %.
+        self.assertEqual(canvas.pixel(x0, top), blue)
+        self.assertEqual(canvas.pixel(x1, top + stress.PANEL_H // 2), blue)
+        self.assertEqual(canvas.pixel((x0 + x1) // 2, top + stress.PANEL_H // 4), blue)
+        self.assertEqual(canvas.pixel(x0, bottom), red)
+        # Collision panel (ticks 0..4): 1 robot 0 -> 4, 4 robots only at 0 moving (2 hits).
+        right = left + stress.PANEL_W + stress.GAP
+        self.assertEqual(canvas.pixel(right + stress.PANEL_W - pad, top), blue)
+        self.assertEqual(canvas.pixel(right + pad, top + stress.PANEL_H // 2), red)
+        self.assertEqual(canvas.pixel(right + stress.PANEL_W - pad, top + stress.PANEL_H // 3),
+                         (255, 255, 255))
+
+    def test_plot_labels_speeds_when_several(self):
+        self.assertEqual(stress.series_label(4, 1.5, True), "4 ROBOTS 1.5 M/S")
+        self.assertEqual(stress.series_label(1, None, False), "1 ROBOT")
+        cell = {"success_rate": 1.0, "collisions_per_robot_min": 1.0}
+        lines = stress.series({(1, 0, 0.5): cell, (1, 5, 0.5): cell, (1, 0, None): cell},
+                              "success_rate")
+        self.assertEqual(list(lines), [(1, None), (1, 0.5)])
+        self.assertEqual(lines[(1, 0.5)], [(0, 1.0), (5, 1.0)])
+
+    def test_text_has_the_letters_the_plot_needs(self):
+        canvas = png.Canvas(40, 20)
+        stress.draw_text(canvas, 1, 1, "L", color=(0, 0, 255))
+        self.assertEqual(canvas.pixel(1, 13), (0, 0, 255))  # the foot of the L
+        self.assertEqual(canvas.pixel(9, 1), (255, 255, 255))
+        stress.draw_text(canvas, 20, 1, "8", color=(0, 0, 255))  # png.py's own glyph
+        self.assertEqual(canvas.pixel(22, 1), (0, 0, 255))
 
     def test_png_round_trip_and_text_ink(self):
         canvas = png.Canvas(40, 20)
@@ -116,55 +243,180 @@ class SweepParts(unittest.TestCase):
             png.encode_png(2, 2, b"\0" * 11)
 
 
+def read_rows(path):
+    with open(path, encoding="utf-8") as stream:
+        return list(csv.DictReader(stream))
+
+
+def table_lines(stdout):
+    return [line.split() for line in stdout.splitlines()]
+
+
+def lcm_urls(out):
+    """The LCM URL each run's launcher announced, by run directory name."""
+    urls = {}
+    for log in out.glob("runs/*/launcher.log"):
+        match = re.search(r"run: lcm (\S+)", log.read_text())
+        urls[log.parent.name] = match.group(1) if match else None
+    return urls
+
+
 class SweepsWithFakes(LauncherTestCase):
 
-    def test_sweep_writes_results_table_and_plot(self):
+    def test_2x2x1_sweep_writes_results_table_and_plot(self):
         out = self.tmp / "stress"
-        result = self.fleet("stress", "--agents", "1,3", "--moving", "0,5", "--seeds", "2",
+        result = self.fleet("stress", "--scenario", str(self.scenario), "--agents", "1,3",
+                            "--moving", "0,5", "--seeds", "1", "--jobs", "2", "--out", str(out),
+                            timeout=300)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        rows = read_rows(out / "results.csv")
+        self.assertEqual(len(rows), 4)
+        self.assertEqual({(r["agents"], r["moving"], r["seed"]) for r in rows},
+                         {(a, m, "1") for a in "13" for m in "05"})
+        self.assertTrue(all(r["outcome"] == "all_reached" and r["exit_code"] == "0"
+                            for r in rows))
+        self.assertEqual({r["robots"] for r in rows if r["agents"] == "3"}, {"3"})
+        self.assertEqual({r["scenario"] for r in rows}, {"fake"})
+        # The fake: 10 simulated s, 3 hits per robot, goals at 8.5, 9.5, 10.5 s, rtf 20.
+        table = table_lines(result.stdout)
+        self.assertIn(stress.TABLE_HEADER, table)
+        self.assertIn(["3", "5", "-", "1", "0", "100%", "100%", "18.00", "9.5", "20.0"], table)
+        self.assertIn(["1", "0", "-", "1", "0", "100%", "100%", "18.00", "8.5", "20.0"], table)
+        width, height, _ = decode_png((out / "stress.png").read_bytes())
+        self.assertGreater(width * height, 0)
+        # Not a terminal: one progress line per finished run.
+        self.assertEqual(len(re.findall(r"\d/4 runs, 0 failed", result.stdout)), 4)
+        urls = lcm_urls(out)
+        self.assertEqual(len(urls), 4)
+        self.assertEqual(len(set(urls.values())), 4, urls)  # an LCM port per run
+
+    def test_runs_get_the_moving_count_speed_and_seed(self):
+        out = self.tmp / "stress"
+        result = self.fleet("stress", "--scenario", str(self.scenario), "--agents", "2",
+                            "--moving", "4", "--speed", "1.5,0.5", "--seeds", "2", "--jobs", "1",
+                            "--max-time", "30", "--controller", "thesis", "--param", "k=3",
                             "--out", str(out), timeout=300)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        rows = list(csv.DictReader((out / "results.csv").open()))
-        self.assertEqual(len(rows), 8)
-        self.assertEqual({(r["agents"], r["moving"], r["seed"]) for r in rows},
-                         {(a, m, s) for a in "13" for m in "05" for s in "12"})
-        self.assertTrue(all(r["outcome"] == "all_reached" for r in rows))
-        self.assertEqual({r["robots"] for r in rows if r["agents"] == "3"}, {"3"})
-        table = [line.split() for line in result.stdout.splitlines()]
-        self.assertIn(["3", "5", "2", "0", "100%", "9.5", "9.0", "0.75", "20.0"], table)
-        decode_png((out / "stress.png").read_bytes())
-        scenario = (out / "scenarios" / "stress_m5.yaml").read_text()
-        self.assertIn("count: 5", scenario)
-        launched = self.recorded("sim")  # the last run's world
-        self.assertIn("--seed", launched)
+        rows = read_rows(out / "results.csv")
+        self.assertEqual([(r["speed_mps"], r["seed"]) for r in rows],
+                         [("0.5", "1"), ("0.5", "2"), ("1.5", "1"), ("1.5", "2")])
+        self.assertTrue((out / "runs" / "a2_m4_v1.5_s2" / "summary.json").is_file())
+        sim = self.recorded("sim")  # the last run's world (one run at a time)
+        for flag, value in (("--agents", "2"), ("--moving", "4"), ("--obstacle-speed", "1.5"),
+                            ("--seed", "2"), ("--max-time", "30"), ("--controller", "thesis")):
+            self.assertEqual(sim[sim.index(flag) + 1], value, sim)
+        agent = self.recorded("agent-0")
+        self.assertEqual(agent[agent.index("--param") + 1], "k=3", agent)
+        table = table_lines(result.stdout)
+        self.assertIn(["2", "4", "0.5", "2", "0", "100%", "100%", "18.00", "9.0", "20.0"], table)
+        self.assertIn(["2", "4", "1.5", "2", "0", "100%", "100%", "18.00", "9.0", "20.0"], table)
+
+    def test_progress_bar_on_a_terminal(self):
+        out = self.tmp / "stress"
+        master, slave = pty.openpty()
+        launcher = subprocess.Popen(
+            [sys.executable, str(FLEET), "stress", "--scenario", str(self.scenario), "--agents",
+             "1", "--moving", "0", "--seeds", "2", "--out", str(out)],
+            env=self.env(), stdin=subprocess.DEVNULL, stdout=slave, stderr=slave)
+        self.launchers.append(launcher)
+        os.close(slave)
+        output = b""
+        while True:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:  # EIO: every writer closed the terminal
+                break
+            if not chunk:
+                break
+            output += chunk
+        os.close(master)
+        self.assertEqual(launcher.wait(timeout=120), 0, output)
+        text = output.decode(errors="replace")
+        self.assertIn("\rstress: [####################] 2/2 runs, 0 failed, 0 running", text)
+        self.assertNotIn("a1_m0_s1 all_reached", text)  # no line per run on a terminal
 
     def test_failed_runs_fail_the_sweep(self):
-        result = self.fleet("stress", "--agents", "1", "--moving", "0", "--seeds", "2",
-                            "--out", str(self.tmp / "stress"), FAKE_SIM="abort")
+        out = self.tmp / "stress"
+        result = self.fleet("stress", "--scenario", str(self.scenario), "--agents", "1",
+                            "--moving", "0", "--seeds", "2", "--out", str(out), FAKE_SIM="abort")
         self.assertEqual(result.returncode, 1)
         self.assertIn("2 of 2 runs did not complete", result.stderr)
+        rows = read_rows(out / "results.csv")
+        self.assertEqual([(r["outcome"], r["exit_code"]) for r in rows], [("aborted", "1")] * 2)
+        self.assertIn(["1", "0", "-", "2", "2", "0%", "0%", "18.00", "-", "20.0"],
+                      table_lines(result.stdout))
 
     def test_bad_input_starts_nothing(self):
         for args, message in ((["--agents", "0"], "every value must be >= 1"),
                               (["--moving", "x"], "expected a comma-separated list"),
-                              (["--seeds", "0"], "must be >= 1")):
+                              (["--speed", "-2"], "finite number >= 0"),
+                              (["--seeds", "0"], "--seeds '0': expected an integer >= 1"),
+                              (["--jobs", "two"], "--jobs 'two': expected an integer >= 1"),
+                              (["--max-time", "0"], "--max-time '0': expected a positive"),
+                              (["--param", "k"], "--param 'k': expected NAME=VALUE"),
+                              (["--scenario", "no_such"], "scenario 'no_such' not found")):
             with self.subTest(args=args):
                 result = self.fleet("stress", *args, "--out", str(self.tmp / "s"))
-                self.assertEqual(result.returncode, 2)
+                self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
                 self.assertIn(message, result.stderr)
-        result = self.fleet("stress", "--out", str(self.tmp / "s"), FAKE_SIM_CHECK="bad")
+                self.assertFalse((self.tmp / "s").exists())
+        result = self.fleet("stress", "--scenario", str(self.scenario), "--out",
+                            str(self.tmp / "s"), FAKE_SIM_CHECK="bad")
         self.assertEqual(result.returncode, 2)
+        self.assertIn("stress: a1_m0_s1: fake.yaml:3: robots[0].goal", result.stderr)
         self.assertEqual(self.recorded_pids(), [])
+        self.assertFalse((self.tmp / "s").exists())
 
     def test_sigint_stops_every_run(self):
         out = self.tmp / "stress"
-        launcher = self.start_fleet("stress", "--agents", "1", "--moving", "0", "--seeds", "4",
-                                    "--jobs", "2", "--out", str(out), FAKE_SIM="hang")
+        launcher = self.start_fleet("stress", "--scenario", str(self.scenario), "--agents", "1",
+                                    "--moving", "0", "--seeds", "4", "--jobs", "2", "--out",
+                                    str(out), FAKE_SIM="hang")
         self.wait_for(lambda: len(list(out.glob("runs/*/logs/sim.log"))) == 2, "2 runs")
         self.wait_for(lambda: len(self.recorded_pids()) >= 2, "their processes")
         launcher.send_signal(signal.SIGINT)
         stdout, stderr = launcher.communicate(timeout=120)
         self.assertEqual(launcher.returncode, 130, stdout + stderr)
         self.assertIn("SIGINT received: stopping 2 run(s)", stdout)
+        self.assertIn("interrupted by SIGINT: 2 of 4 runs recorded", stderr)
+        self.assertEqual(len(read_rows(out / "results.csv")), 2)
+        self.assertTrue((out / "stress.png").is_file())
+        self.assertEqual(processes_mentioning(str(self.tmp)), [])
+
+
+@unittest.skipIf([p for p in REAL_NEEDED if not p.exists()],
+                 f"not built yet: {[str(p) for p in REAL_NEEDED if not p.exists()]}")
+class RealSweep(unittest.TestCase):
+
+    def setUp(self):
+        self.tmp = Path(tempfile.mkdtemp(prefix="fleet-stress-real-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_2x2x1_sweep_of_the_crowd(self):
+        out = self.tmp / "stress"
+        result = subprocess.run(
+            [sys.executable, str(FLEET), "stress", "--agents", "1,2", "--moving", "0,5",
+             "--seeds", "1", "--max-time", "5", "--out", str(out)],
+            env=dict(os.environ, FLEET_BUILD_DIR=str(REAL_BUILD)), stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=500, check=False)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr + "".join(
+            f"\n--- {log}:\n" + "\n".join(log.read_text().splitlines()[-15:])
+            for log in out.glob("runs/*/launcher.log")))
+        rows = read_rows(out / "results.csv")
+        self.assertEqual(len(rows), 4)
+        self.assertEqual({(r["agents"], r["moving"]) for r in rows},
+                         {(a, m) for a in "12" for m in "05"})
+        for row in rows:
+            self.assertEqual(row["scenario"], "crowd")
+            self.assertIn(row["outcome"], ("all_reached", "timeout"))
+            self.assertEqual(row["robots"], row["agents"])
+            self.assertLessEqual(float(row["sim_time_s"]), 5.0 + 1e-6)
+        table = table_lines(result.stdout)
+        self.assertEqual(sum(1 for line in table if line[:3] in (
+            [a, m, "-"] for a in "12" for m in "05")), 4)
+        decode_png((out / "stress.png").read_bytes())
         self.assertEqual(processes_mentioning(str(self.tmp)), [])
 
 
