@@ -27,8 +27,8 @@ commands:
   run         one run of a scenario: logger + world + one agent per robot; prints a result table
   render      replay an LCM log to an MP4 video and/or a top-view path picture
   scenarios   list the built-in scenarios
-  stress      sweep agents x moving obstacles x seeds: results.csv, a table, a heat map PNG
-  bench       the benchmarks (not yet implemented)
+  stress      sweep agents x moving obstacles x seeds: results.csv, a table, stress.png plots
+  bench       the benchmarks: world alone, lockstep over LCM, renderer, memory; bench.json
 
 exit status: 0 success, 1 failure, 2 bad input (nothing started), 128+N interrupted by signal N."""
 
