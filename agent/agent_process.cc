@@ -1,6 +1,5 @@
 #include "agent/agent_process.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -16,6 +15,7 @@
 #include "agent/controller/controller.h"
 #include "lcmtypes/transport/lanes.h"
 #include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/process_stats.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "lcmtypes/transport/wall_clock.h"
 
@@ -112,10 +112,8 @@ class AgentProcess {
       std::fprintf(stderr, "fleet-agent %d: refused by the world: %s\n", options_.robot_id, msg.reason.c_str());
       exit_code_ = kAgentExitRefused;
     } else if (msg.kind == fleet::run_control_t::STOP) {
-      struct rusage usage {};
-      getrusage(RUSAGE_SELF, &usage);
       std::printf("fleet-agent %d: run ended (%s), %lld ticks answered, peak RSS %.1f MB\n", options_.robot_id,
-                  msg.reason.c_str(), static_cast<long long>(answered_), static_cast<double>(usage.ru_maxrss) / 1024.0);
+                  msg.reason.c_str(), static_cast<long long>(answered_), transport::peak_rss_mb());
       exit_code_ = kAgentExitDone;
     }
   }

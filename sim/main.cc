@@ -1,7 +1,5 @@
 // fleet-sim: the world process. Parses flags, loads the scenario, hands both
 // to run_world_process (sim/runner/world_process.h), which does the rest.
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +9,7 @@
 
 #include "lcmtypes/transport/cli_flags.h"
 #include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/process_stats.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "sim/bench/world_alone.h"
 #include "sim/runner/world_process.h"
@@ -85,12 +84,6 @@ int list_scenarios(const std::string& dir) {
   return status;
 }
 
-double peak_rss_mb() {
-  struct rusage usage {};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
 int run_bench(const fleet::sim::Scenario& arena, const fleet::transport::CliFlags& flags) {
   const long long moving = flags.get_int("moving").value_or(20);
   const long long ticks = flags.get_int("ticks").value_or(600);
@@ -98,7 +91,7 @@ int run_bench(const fleet::sim::Scenario& arena, const fleet::transport::CliFlag
   fleet::sim::Scenario scenario = arena;
   fleet::sim::set_moving_count(scenario, static_cast<int>(scenario.moving.size() + moving), scenario.seed);
   const auto ours = fleet::sim::bench_world_alone(scenario, flags.get_or("controller", "fleet"), ticks);
-  const double world_rss_mb = peak_rss_mb();
+  const double world_rss_mb = fleet::transport::peak_rss_mb();
   const auto bare = fleet::sim::bench_bare_ode(scenario, ticks);
   const double dt = scenario.stepping.dt_s;
   nlohmann::ordered_json line = {

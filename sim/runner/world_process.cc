@@ -1,6 +1,5 @@
 #include "sim/runner/world_process.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +20,7 @@
 
 #include "lcmtypes/transport/lanes.h"
 #include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/process_stats.h"
 #include "lcmtypes/transport/stop_flag.h"
 #include "lcmtypes/transport/wall_clock.h"
 #include "sim/runner/command_check.h"
@@ -42,12 +42,6 @@ std::string random_run_id() {
   std::string id(12, '0');
   for (char& c : id) c = kHex[random() % 16];
   return id;
-}
-
-double peak_rss_mb() {
-  struct rusage usage {};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
 }
 
 int64_t sim_utime(double sim_time_s) { return static_cast<int64_t>(std::llround(sim_time_s * 1e6)); }
@@ -283,7 +277,9 @@ class WorldProcess {
   }
 
   void lockstep_exchange() {
-    std::vector<int> waiting;
+    const int64_t start_us = transport::monotonic_us();  // sensors out -> every command in
+    std::vector<int>& waiting = waiting_;  // reused: no allocation per tick
+    waiting.clear();
     for (int id = 0; id < world_.robot_count(); ++id) {
       agents_[static_cast<size_t>(id)].answered = false;
       if (needs_command(id)) {
@@ -291,7 +287,6 @@ class WorldProcess {
         waiting.push_back(id);
       }
     }
-    const int64_t start_us = transport::monotonic_us();
     const bool timed = !waiting.empty();
     const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
     const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
@@ -456,7 +451,7 @@ class WorldProcess {
     facts.overruns = overruns_;
     facts.resent_sensors = resent_sensors_;
     facts.tick_latency_ms = latency_percentiles(exchange_ms_);
-    facts.peak_rss_mb = peak_rss_mb();
+    facts.peak_rss_mb = transport::peak_rss_mb();
     facts.rejected = rejected_;
     const std::string tmp = options_.summary_path + ".tmp";
     {
@@ -647,7 +642,8 @@ class WorldProcess {
   int64_t next_period_us_{0};
   int64_t overruns_{0};
   int64_t resent_sensors_{0};
-  std::vector<float> exchange_ms_;  // lockstep: sensors out -> last command in, per tick
+  std::vector<float> exchange_ms_;
+  std::vector<int> waiting_;        // lockstep: robots whose command of this tick is missing  // lockstep: sensors out -> last command in, per tick
   std::string outcome_;
   std::string abort_reason_;
 };

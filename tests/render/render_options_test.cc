@@ -55,6 +55,13 @@ TEST(RenderOptionsTest, PathsOnlyMakesNoVideo) {
   EXPECT_EQ(options.paths_path, "p.png");
 }
 
+TEST(RenderOptionsTest, NullRendersWithoutAnyOutput) {
+  const RenderOptions options = parse_options({"run.lcmlog", "--null"});
+  EXPECT_TRUE(options.null_output);
+  EXPECT_TRUE(options.out_path.empty()) << "no default video next to the log";
+  EXPECT_TRUE(options.frames_dir.empty());
+}
+
 TEST(RenderOptionsTest, HelpIsRecognisedAndComplete) {
   EXPECT_TRUE(parse_options({"--help"}).help);
   EXPECT_TRUE(parse_options({"log", "-h"}).help);

@@ -76,6 +76,10 @@ RenderOptions parse_options(const std::vector<std::string>& args) {
       options.progress = true;
       continue;
     }
+    if (flag == "--null") {
+      options.null_output = true;
+      continue;
+    }
     if (flag.size() < 2 || flag.compare(0, 2, "--") != 0) {
       if (!flag.empty() && flag[0] == '-' && flag != "-") throw UsageError("unknown flag '" + flag + "' (see --help)");
       positional.push_back(flag);
@@ -99,7 +103,8 @@ RenderOptions parse_options(const std::vector<std::string>& args) {
   if (positional.empty()) throw UsageError("no log given (usage: fleet-render LOG [flags], see --help)");
   if (positional.size() > 1) throw UsageError("one log at a time, got '" + positional[1] + "' too");
   options.log_path = positional[0];
-  if (options.out_path.empty() && options.paths_path.empty() && options.frames_dir.empty()) {
+  if (options.out_path.empty() && options.paths_path.empty() && options.frames_dir.empty() &&
+      !options.null_output) {
     options.out_path = with_mp4_extension(options.log_path);
   }
   if (!options.out_path.empty() && (options.width % 2 != 0 || options.height % 2 != 0)) {
@@ -113,13 +118,14 @@ std::string usage() {
   return R"(fleet-render: replay a Fleet LCM log (lcm-logger) offscreen to an MP4 video and/or a path picture.
 
 usage: fleet-render LOG [--out FILE.mp4] [--paths FILE.png] [--frames DIR] [--fps F] [--size WxH]
-                        [--speed X] [--view chase|top|orbit] [--robot ID] [--progress] [--help]
+                        [--speed X] [--view chase|top|orbit] [--robot ID] [--null] [--progress] [--help]
 
   LOG              an LCM event log with FLEET_WORLD messages (fleet::world_state_t)
   --out FILE.mp4   H.264 video (ffmpeg, libx264, yuv420p); the default output is LOG with .mp4
                    when none of --out, --paths, --frames is given
   --paths FILE.png top view of every robot's path over the scenario (start, goal, boxes)
   --frames DIR     write the frames as DIR/frame_000000.png ... (with or instead of a video)
+  --null           render every frame and write none: the cost of rendering alone
   --fps F          video frame rate, 1..240 (default 30)
   --size WxH       frame size in pixels, 16..8192 each, even for a video (default 1280x720)
   --speed X        play X times real (sim) time: video frame k shows sim time t0 + k*X/F

@@ -21,6 +21,7 @@ struct RenderOptions {
   ViewMode view{ViewMode::kTop};
   int robot_id{0};          // followed by the chase view
   bool progress{false};     // force the progress bar even when stderr is not a tty
+  bool null_output{false};  // render every frame, write none (measures rendering alone)
   bool help{false};
 };
 

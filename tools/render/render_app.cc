@@ -207,7 +207,7 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
 
     const bool video = !options.out_path.empty();
     const bool frames = !options.frames_dir.empty();
-    if (video || frames) {
+    if (video || frames || options.null_output) {
       const std::vector<int64_t> chosen = select_frames(sim_times_s, options.fps, options.speed);
       if (frames) std::filesystem::create_directories(options.frames_dir);
       SceneRenderer renderer(options.width, options.height);
@@ -256,6 +256,11 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
             << view_label << ", rendered in " << took << " s)\n";
       }
       if (frames) out << "wrote " << chosen.size() << " frames to " << options.frames_dir << "\n";
+      if (options.null_output) {
+        char took[32];
+        std::snprintf(took, sizeof took, "%.2f", progress.elapsed_s());
+        out << "rendered " << chosen.size() << " frames in " << took << " s, wrote none (--null)\n";
+      }
     }
 
     const std::string note = skipped_note(path, first);
