@@ -1,0 +1,243 @@
+// fleet-lcm-pingpong: the LCM floor under the lockstep loop. One process forks
+// an echo child; the parent publishes a robot_sensors_t-sized message on
+// BENCH_PING, the child republishes the same bytes on BENCH_PONG, and the
+// parent counts round trips per second. A lockstep tick cannot be faster than
+// one such round trip, so `tools/fleet bench` compares lockstep ticks/s with it.
+//
+//   parent --BENCH_PING--> echo child --BENCH_PONG--> parent   (tick = sequence)
+//
+// The handshake is part of the protocol: the parent re-sends ping 0 until the
+// first pong arrives, so no sleep waits for the child to subscribe.
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fleet/robot_sensors_t.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include "agent/controller/sensor_layout.h"
+#include "lcmtypes/transport/cli_flags.h"
+#include "lcmtypes/transport/lcm_connection.h"
+#include "lcmtypes/transport/stop_flag.h"
+#include "lcmtypes/transport/wall_clock.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: fleet-lcm-pingpong [flags]
+
+Measures LCM round trips per second between this process and a forked echo
+process, with messages of a robot_sensors_t's size (7 rays). Prints one JSON
+line: round_trips, elapsed_s, round_trips_per_s, message_bytes, p50_us, p99_us,
+max_us, resends.
+
+  --lcm-url URL     LCM provider (default udpm://239.255.76.67:PORT?ttl=0 with
+                    a private PORT derived from the process id)
+  --count N         round trips to time (default 20000)
+  --warmup N        untimed round trips first (default 500)
+  --help            this text
+
+Exit codes: 0 done, 1 LCM failure or no echo, 2 bad flags.
+)";
+
+constexpr const char* kPingChannel = "BENCH_PING";
+constexpr const char* kPongChannel = "BENCH_PONG";
+constexpr const char* kStopChannel = "BENCH_STOP";
+constexpr int kResendAfterMs = 200;      // a lost datagram is re-sent after this
+constexpr int kGiveUpAfterResends = 50;  // ~10 s of silence: the echo is not there
+
+// A message the size of what the world sends each robot each tick.
+fleet::robot_sensors_t make_sensor_message() {
+  fleet::robot_sensors_t msg{};
+  msg.run_id = "0123456789ab";  // run ids are 12 hex characters
+  msg.robot_id = 0;
+  msg.num_rays = fleet::agent::kSensorCount;
+  for (const auto& slot : fleet::agent::kSensorLayout) {
+    fleet::ray_reading_t ray{};
+    ray.angle_rad = static_cast<float>(slot.angle_rad);
+    ray.max_range_m = 4.0f;
+    ray.range_m = 4.0f;
+    msg.rays.push_back(ray);
+  }
+  return msg;
+}
+
+class Echo {
+ public:
+  explicit Echo(lcm::LCM* lcm) : lcm_(lcm) {}
+  void on_ping(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    lcm_->publish(kPongChannel, buffer->data, buffer->data_size);
+  }
+  void on_stop(const lcm::ReceiveBuffer*, const std::string&) { stop_ = true; }
+  bool stopped() const { return stop_; }
+
+ private:
+  lcm::LCM* lcm_;
+  bool stop_{};
+};
+
+// The child: echoes until told to stop, signalled, or orphaned.
+int run_echo(const std::string& url, pid_t parent) {
+  auto lcm = fleet::transport::open_lcm(url);
+  Echo echo(lcm.get());
+  lcm->subscribe(kPingChannel, &Echo::on_ping, &echo);
+  lcm->subscribe(kStopChannel, &Echo::on_stop, &echo);
+  while (!echo.stopped() && !fleet::transport::stop_requested() && getppid() == parent) {
+    if (lcm->handleTimeout(100) < 0) return 1;
+  }
+  return 0;
+}
+
+class Pinger {
+ public:
+  Pinger(lcm::LCM* lcm, fleet::robot_sensors_t msg) : lcm_(lcm), msg_(std::move(msg)) {
+    lcm_->subscribe(kPongChannel, &Pinger::on_pong, this);
+  }
+
+  // One round trip of sequence number `seq`; returns its time [us].
+  int64_t round_trip(int64_t seq) {
+    msg_.tick = seq;
+    answered_ = false;
+    const int64_t start_us = fleet::transport::monotonic_us();
+    lcm_->publish(kPingChannel, &msg_);
+    int silent = 0;
+    while (!answered_) {
+      if (fleet::transport::stop_requested()) throw std::runtime_error("interrupted");
+      const int handled = lcm_->handleTimeout(kResendAfterMs);
+      if (handled < 0) throw std::runtime_error("LCM receive failed");
+      if (handled == 0 && !answered_) {
+        if (++silent > kGiveUpAfterResends) {
+          throw std::runtime_error("no echo on " + std::string(kPongChannel) + " for " +
+                                   std::to_string(kGiveUpAfterResends * kResendAfterMs / 1000) +
+                                   " s (is multicast on loopback working?)");
+        }
+        ++resends_;
+        lcm_->publish(kPingChannel, &msg_);
+      }
+    }
+    return fleet::transport::monotonic_us() - start_us;
+  }
+
+  void on_pong(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    fleet::robot_sensors_t reply;
+    if (reply.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) < 0) return;
+    if (reply.tick == msg_.tick) answered_ = true;  // a late duplicate of a resend is ignored
+  }
+
+  int message_bytes() const { return msg_.getEncodedSize(); }
+  int64_t resends() const { return resends_; }
+
+ private:
+  lcm::LCM* lcm_;
+  fleet::robot_sensors_t msg_;
+  bool answered_{};
+  int64_t resends_{};
+};
+
+double percentile_us(std::vector<int64_t> sorted, double fraction) {
+  if (sorted.empty()) return 0.0;
+  const auto index = static_cast<size_t>(fraction * static_cast<double>(sorted.size() - 1) + 0.5);
+  return static_cast<double>(sorted[std::min(index, sorted.size() - 1)]);
+}
+
+// Stops the echo child: a stop message, then SIGTERM if it has not exited.
+void stop_child(lcm::LCM* lcm, pid_t child) {
+  fleet::robot_sensors_t stop{};
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    lcm->publish(kStopChannel, &stop);
+    lcm->handleTimeout(50);
+    int status = 0;
+    if (waitpid(child, &status, WNOHANG) == child) return;
+  }
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+}
+
+int measure(const std::string& url, pid_t child, long long count, long long warmup) {
+  auto lcm = fleet::transport::open_lcm(url);
+  Pinger pinger(lcm.get(), make_sensor_message());
+  std::vector<int64_t> times_us;
+  times_us.reserve(static_cast<size_t>(count));
+  int64_t elapsed_us = 0;
+  try {
+    int64_t seq = 0;
+    // The first round trip is the readiness handshake: it is re-sent until the child listens.
+    for (long long i = 0; i < warmup + 1; ++i) pinger.round_trip(seq++);
+    const int64_t start_us = fleet::transport::monotonic_us();
+    for (long long i = 0; i < count; ++i) times_us.push_back(pinger.round_trip(seq++));
+    elapsed_us = fleet::transport::monotonic_us() - start_us;
+  } catch (...) {
+    stop_child(lcm.get(), child);
+    throw;
+  }
+  stop_child(lcm.get(), child);
+  std::sort(times_us.begin(), times_us.end());
+  const double elapsed_s = static_cast<double>(elapsed_us) * 1e-6;
+  std::printf(
+      "{\"round_trips\": %lld, \"elapsed_s\": %.6f, \"round_trips_per_s\": %.1f, "
+      "\"message_bytes\": %d, \"p50_us\": %.1f, \"p99_us\": %.1f, \"max_us\": %.1f, "
+      "\"resends\": %lld, \"lcm_url\": \"%s\"}\n",
+      count, elapsed_s, static_cast<double>(count) / elapsed_s, pinger.message_bytes(),
+      percentile_us(times_us, 0.5), percentile_us(times_us, 0.99),
+      static_cast<double>(times_us.back()), static_cast<long long>(pinger.resends()),
+      url.c_str());
+  return 0;
+}
+
+int do_main(int argc, char** argv) {
+  fleet::transport::CliFlags flags({"lcm-url", "count", "warmup"}, {"help"});
+  flags.parse(argc, argv);
+  if (flags.has("help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const long long count = flags.get_int("count").value_or(20000);
+  const long long warmup = flags.get_int("warmup").value_or(500);
+  if (count < 1) throw fleet::transport::FlagError("--count: expected an integer >= 1");
+  if (warmup < 0) throw fleet::transport::FlagError("--warmup: expected an integer >= 0");
+  const std::string url = flags.get_or(
+      "lcm-url", "udpm://239.255.76.67:" + std::to_string(20000 + getpid() % 20000) + "?ttl=0");
+
+  fleet::transport::open_lcm(url);  // a bad URL fails here once, not in both processes
+  fleet::transport::install_stop_handlers();
+  const pid_t parent = getpid();
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("fork failed: errno " + std::to_string(errno));
+  if (child == 0) {
+    int code = 1;
+    try {
+      code = run_echo(url, parent);
+    } catch (const std::exception& error) {
+      std::cerr << "fleet-lcm-pingpong echo: " << error.what() << "\n";
+    }
+    _exit(code);
+  }
+  return measure(url, child, count, warmup);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return do_main(argc, argv);
+  } catch (const fleet::transport::FlagError& error) {
+    std::cerr << "fleet-lcm-pingpong: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "fleet-lcm-pingpong: " << error.what() << "\n";
+    return 1;
+  }
+}
