@@ -225,10 +225,10 @@ class SweepParts(unittest.TestCase):
 
     def test_text_has_the_letters_the_plot_needs(self):
         canvas = png.Canvas(40, 20)
-        stress.draw_text(canvas, 1, 1, "L", color=(0, 0, 255))
+        canvas.text(1, 1, "L", color=(0, 0, 255))
         self.assertEqual(canvas.pixel(1, 13), (0, 0, 255))  # the foot of the L
         self.assertEqual(canvas.pixel(9, 1), (255, 255, 255))
-        stress.draw_text(canvas, 20, 1, "8", color=(0, 0, 255))  # png.py's own glyph
+        canvas.text(20, 1, "8", color=(0, 0, 255))  # png.py's own glyph
         self.assertEqual(canvas.pixel(22, 1), (0, 0, 255))
 
     def test_png_round_trip_and_text_ink(self):

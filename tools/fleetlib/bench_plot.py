@@ -5,7 +5,7 @@ time as reference lines. Pure: a bench.json document in, a png.Canvas out."""
 import math
 
 from . import bench
-from .png import GLYPH_H, GLYPH_W, Canvas
+from .png import Canvas
 
 WIDTH, HEIGHT = 980, 600
 LEFT, TOP, PLOT_W, PLOT_H = 110, 70, 560, 420
@@ -13,43 +13,6 @@ AXIS, GRID, LABEL = (40, 40, 40), (225, 225, 225), (90, 90, 90)
 WORLD_COLOR, BARE_COLOR, LOCKSTEP_COLOR = (31, 119, 180), (150, 150, 150), (214, 39, 40)
 FLOOR_COLOR, REAL_TIME_COLOR, ONE_PORT_COLOR = (44, 160, 44), (0, 0, 0), (255, 127, 14)
 REAL_TIME_TICKS_PER_S = 60.0  # one tick is 1/60 s of simulated time
-
-# Letters this plot's words need that png.py's 5x7 font lacks ('#' is ink).
-_EXTRA_GLYPHS = {
-    "B": ["####.", "#...#", "#...#", "####.", "#...#", "#...#", "####."],
-    "F": ["#####", "#....", "#....", "####.", "#....", "#....", "#...."],
-    "K": ["#...#", "#..#.", "#.#..", "##...", "#.#..", "#..#.", "#...#"],
-    "L": ["#....", "#....", "#....", "#....", "#....", "#....", "#####"],
-    "W": ["#...#", "#...#", "#...#", "#.#.#", "#.#.#", "#.#.#", ".#.#."],
-    "Y": ["#...#", "#...#", ".#.#.", "..#..", "..#..", "..#..", "..#.."],
-    "=": [".....", ".....", "#####", ".....", "#####", ".....", "....."],
-}
-
-
-def draw_text(canvas, x, y, text, color=(0, 0, 0), scale=2):
-    """Canvas.text plus the letters above, same metrics."""
-    for index, char in enumerate(text.upper()):
-        left = x + index * (GLYPH_W + 1) * scale
-        glyph = _EXTRA_GLYPHS.get(char)
-        if glyph is None:
-            canvas.text(left, y, char, color=color, scale=scale)
-            continue
-        for row in range(GLYPH_H):
-            for col in range(GLYPH_W):
-                if glyph[row][col] == "#":
-                    canvas.fill_rect(left + col * scale, y + row * scale, scale, scale, color)
-
-
-def draw_line(canvas, x0, y0, x1, y1, color, thickness=3, dash=0):
-    """A segment of square dots; `dash` > 0 leaves gaps of that many pixels every 2*dash."""
-    steps = max(abs(x1 - x0), abs(y1 - y0), 1)
-    half = thickness // 2
-    for i in range(steps + 1):
-        if dash and (i // dash) % 2 == 1:
-            continue
-        x = round(x0 + (x1 - x0) * i / steps)
-        y = round(y0 + (y1 - y0) * i / steps)
-        canvas.fill_rect(x - half, y - half, thickness, thickness, color)
 
 
 def _decades(low, high):
@@ -110,20 +73,20 @@ def plot(doc, title="FLEET BENCH: TICKS PER SECOND VS ROBOTS"):
     axes = _LogAxes(x_decades, y_decades)
 
     canvas = Canvas(WIDTH, HEIGHT)
-    draw_text(canvas, LEFT, 20, title, scale=2)
+    canvas.text(LEFT, 20, title, scale=2)
     for x in x_decades:
         canvas.fill_rect(axes.px(x), TOP, 1, PLOT_H, GRID)
         text = _label(x)
-        draw_text(canvas, axes.px(x) - canvas.text_width(text) // 2, TOP + PLOT_H + 10, text,
+        canvas.text(axes.px(x) - canvas.text_width(text) // 2, TOP + PLOT_H + 10, text,
                   LABEL)
     for y in y_decades:
         canvas.fill_rect(LEFT, axes.py(y), PLOT_W, 1, GRID)
         text = _label(y)
-        draw_text(canvas, LEFT - 10 - canvas.text_width(text), axes.py(y) - 7, text, LABEL)
+        canvas.text(LEFT - 10 - canvas.text_width(text), axes.py(y) - 7, text, LABEL)
     canvas.fill_rect(LEFT, TOP, 2, PLOT_H, AXIS)
     canvas.fill_rect(LEFT, TOP + PLOT_H, PLOT_W, 2, AXIS)
-    draw_text(canvas, LEFT + PLOT_W // 2 - 120, TOP + PLOT_H + 40, "ROBOTS N (LOG)", AXIS)
-    draw_text(canvas, 10, TOP - 30, "TICKS/S (LOG)", AXIS)
+    canvas.text(LEFT + PLOT_W // 2 - 120, TOP + PLOT_H + 40, "ROBOTS N (LOG)", AXIS)
+    canvas.text(10, TOP - 30, "TICKS/S (LOG)", AXIS)
 
     lines = [(f"REAL TIME ({REAL_TIME_TICKS_PER_S:.0f}/S)", REAL_TIME_COLOR, 1, 6,
               [(x_decades[0], REAL_TIME_TICKS_PER_S), (x_decades[-1], REAL_TIME_TICKS_PER_S)])]
@@ -137,7 +100,7 @@ def plot(doc, title="FLEET BENCH: TICKS PER SECOND VS ROBOTS"):
         lines.append(("LOCKSTEP 1 PORT", ONE_PORT_COLOR, 5, 0, one_port))
     for _, color, thickness, dash, points in lines:
         for (x0, y0), (x1, y1) in zip(points, points[1:]):
-            draw_line(canvas, axes.px(x0), axes.py(y0), axes.px(x1), axes.py(y1), color,
+            canvas.line(axes.px(x0), axes.py(y0), axes.px(x1), axes.py(y1), color,
                       thickness, dash)
         if not dash:
             for x, y in points:
@@ -150,9 +113,9 @@ def plot(doc, title="FLEET BENCH: TICKS PER SECOND VS ROBOTS"):
     for index, (name, color, thickness, _, points) in enumerate(lines):
         y = TOP + 10 + index * 30
         canvas.fill_rect(legend_x, y + 5, 24, max(thickness, 2), color)
-        draw_text(canvas, legend_x + 32, y, name if points else name + " -")
+        canvas.text(legend_x + 32, y, name if points else name + " -")
     if broken:
         y = TOP + 10 + len(lines) * 30
         _hollow_square(canvas, legend_x + 12, y + 7, LABEL)
-        draw_text(canvas, legend_x + 32, y, "AGENTS LOST")
+        canvas.text(legend_x + 32, y, "AGENTS LOST")
     return canvas

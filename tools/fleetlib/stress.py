@@ -6,7 +6,7 @@ import csv
 import io
 import math
 
-from .png import GLYPH_H, GLYPH_W, Canvas
+from .png import Canvas
 
 CSV_FIELDS = [
     "scenario", "seed", "mode", "controller", "agents", "moving", "speed_mps", "outcome",
@@ -229,38 +229,6 @@ LEGEND_ROW_H = 22
 AXIS_COLOR, GRID_COLOR, LABEL_COLOR = (40, 40, 40), (225, 225, 225), (90, 90, 90)
 
 
-# Letters the plot's words need that png.py's font lacks (5x7, '#' is ink).
-_EXTRA_GLYPHS = {
-    "B": ["####.", "#...#", "#...#", "####.", "#...#", "#...#", "####."],
-    "F": ["#####", "#....", "#....", "####.", "#....", "#....", "#...."],
-    "J": ["..###", "...#.", "...#.", "...#.", "...#.", "#..#.", ".##.."],
-    "K": ["#...#", "#..#.", "#.#..", "##...", "#.#..", "#..#.", "#...#"],
-    "L": ["#....", "#....", "#....", "#....", "#....", "#....", "#####"],
-    "Q": [".###.", "#...#", "#...#", "#...#", "#.#.#", "#..#.", ".##.#"],
-    "W": ["#...#", "#...#", "#...#", "#.#.#", "#.#.#", "#.#.#", ".#.#."],
-    "Y": ["#...#", "#...#", ".#.#.", "..#..", "..#..", "..#..", "..#.."],
-    "Z": ["#####", "....#", "...#.", "..#..", ".#...", "#....", "#####"],
-    "_": [".....", ".....", ".....", ".....", ".....", ".....", "#####"],
-    ",": [".....", ".....", ".....", ".....", ".##..", "..#..", ".#..."],
-    "=": [".....", ".....", "#####", ".....", "#####", ".....", "....."],
-    "+": [".....", "..#..", "..#..", "#####", "..#..", "..#..", "....."],
-}
-
-
-def draw_text(canvas, x, y, text, color=(0, 0, 0), scale=2):
-    """Canvas.text with the letters above added; same metrics (canvas.text_width)."""
-    for index, char in enumerate(text.upper()):
-        left = x + index * (GLYPH_W + 1) * scale
-        glyph = _EXTRA_GLYPHS.get(char)
-        if glyph is None:
-            canvas.text(left, y, char, color=color, scale=scale)
-            continue
-        for row in range(GLYPH_H):
-            for col in range(GLYPH_W):
-                if glyph[row][col] == "#":
-                    canvas.fill_rect(left + col * scale, y + row * scale, scale, scale, color)
-
-
 def nice_ticks(top, count=5):
     """Tick values 0, step, ... covering [0, top] with a 1-2-5 step; [0, 1] when top <= 0."""
     if not top > 0 or not math.isfinite(top):
@@ -276,16 +244,6 @@ def nice_ticks(top, count=5):
 
 def tick_label(value):
     return f"{value:.10g}" if abs(value) >= 0.01 or value == 0 else f"{value:.1e}"
-
-
-def draw_line(canvas, x0, y0, x1, y1, color, thickness=3):
-    """A straight segment of square dots (the canvas only has rectangles)."""
-    steps = max(abs(x1 - x0), abs(y1 - y0), 1)
-    half = thickness // 2
-    for i in range(steps + 1):
-        x = round(x0 + (x1 - x0) * i / steps)
-        y = round(y0 + (y1 - y0) * i / steps)
-        canvas.fill_rect(x - half, y - half, thickness, thickness, color)
 
 
 def series(cells, metric):
@@ -324,29 +282,29 @@ class _Panel:
 
     def draw_axes(self, title, y_label, x_values, y_format):
         canvas = self.canvas
-        draw_text(canvas, self.left, self.top - 44, title, scale=2)
+        canvas.text(self.left, self.top - 44, title, scale=2)
         for tick in self.y_ticks:
             y = self.py(tick)
             canvas.fill_rect(self.left, y, PANEL_W, 1, GRID_COLOR)
             canvas.fill_rect(self.left - 6, y, 6, 2, AXIS_COLOR)
             label = y_format(tick)
-            draw_text(canvas, self.left - 10 - canvas.text_width(label), y - 6, label)
+            canvas.text(self.left - 10 - canvas.text_width(label), y - 6, label)
         for x_value in x_values:
             x = self.px(x_value)
             canvas.fill_rect(x, self.top + PANEL_H, 2, 6, AXIS_COLOR)
             label = str(x_value)
-            draw_text(canvas, x - canvas.text_width(label) // 2, self.top + PANEL_H + 12, label)
+            canvas.text(x - canvas.text_width(label) // 2, self.top + PANEL_H + 12, label)
         canvas.fill_rect(self.left, self.top, 2, PANEL_H + 1, AXIS_COLOR)
         canvas.fill_rect(self.left, self.top + PANEL_H, PANEL_W, 2, AXIS_COLOR)
         x_label = "MOVING OBSTACLES"
-        draw_text(canvas, self.left + (PANEL_W - canvas.text_width(x_label)) // 2,
+        canvas.text(self.left + (PANEL_W - canvas.text_width(x_label)) // 2,
                     self.top + PANEL_H + 36, x_label, color=LABEL_COLOR)
-        draw_text(canvas, self.left, self.top - 20, y_label, color=LABEL_COLOR)
+        canvas.text(self.left, self.top - 20, y_label, color=LABEL_COLOR)
 
     def draw_series(self, points, color, thickness):
         pixels = [(self.px(x), self.py(y)) for x, y in points]
         for (x0, y0), (x1, y1) in zip(pixels, pixels[1:]):
-            draw_line(self.canvas, x0, y0, x1, y1, color, thickness)
+            self.canvas.line(x0, y0, x1, y1, color, thickness)
         marker = thickness + 6
         for x, y in pixels:
             self.canvas.fill_rect(x - marker // 2, y - marker // 2, marker, marker, color)
@@ -372,7 +330,7 @@ def plot(cells, title="STRESS"):
     width = MARGIN_LEFT + 2 * PANEL_W + GAP + 30
     height = legend_top + LEGEND_ROW_H * max(1, (len(keys) + 2) // 3) + 20
     canvas = Canvas(width, height)
-    draw_text(canvas, MARGIN_LEFT, 10, title, scale=2)
+    canvas.text(MARGIN_LEFT, 10, title, scale=2)
 
     left_panel = _Panel(canvas, MARGIN_LEFT, MARGIN_TOP, moving_values,
                         [0.0, 0.25, 0.5, 0.75, 1.0])
@@ -395,5 +353,5 @@ def plot(cells, title="STRESS"):
         x = MARGIN_LEFT + (i % 3) * column_w
         y = legend_top + (i // 3) * LEGEND_ROW_H
         canvas.fill_rect(x, y + 5, 24, 4, colors[key])
-        draw_text(canvas, x + 32, y, series_label(*key, with_speed))
+        canvas.text(x + 32, y, series_label(*key, with_speed))
     return canvas
