@@ -5,6 +5,8 @@ add_library(fleet_controller STATIC
   controller_params.cc
   fleet_controller.cc
   goal_geometry.cc
+  hull_guard.cc
+  range_rate.cc
   ray_activation.cc
   rule_table.cc
   thesis_controller.cc

@@ -65,6 +65,18 @@ struct ControllerParams {
                                      // robot_radius_m free ahead; back off first otherwise
   double back_off_mps{0.3};          // speed of that back-off
   double tight_turn_radps{0.3};      // yaw rate of a Backward Move without that room
+  double guard_memory_s{2.0};        // static hit points are remembered this long
+  double guard_margin_m{0.2};        // no turn or push that brings the hull this near one
+  double guard_turn_rad{0.3};        // how far ahead a turn is checked
+  bool moving_avoid{true};           // moving obstacles: yield, back off, clear their lane
+  double approach_eps_mps{0.15};     // an obstacle's own radial speed above this approaches
+  double yield_time_s{5.0};          // wait while an obstacle ahead reaches the path this soon
+  double moving_danger_m{1.2};       // back off from an approaching one ahead this near (hull)
+  double moving_back_off_mps{0.8};   // speed of that back-off
+  double side_threat_time_s{4.5};    // one approaching a side this soon: leave its lane
+  double wait_hold_s{0.5};           // keep waiting this long after the last sighting
+  double side_hold_s{1.5};           // keep leaving the lane this long after the last sighting
+  double moving_wait_max_s{8.0};     // after waiting this long, moving hits count as obstacles
 };
 
 struct ParamInfo {

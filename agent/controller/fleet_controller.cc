@@ -7,6 +7,7 @@
 #include "agent/controller/goal_geometry.h"
 #include "agent/controller/ray_activation.h"
 #include "agent/controller/rule_table.h"
+#include "agent/controller/thresholds.h"
 #include "agent/controller/thesis_controller.h"
 #include "agent/controller/very_close.h"
 
@@ -23,7 +24,113 @@ double seen_m(const RayReading& ray) {
 }  // namespace
 
 FleetController::FleetController(const ControllerParams& params)
-    : params_(params), thresholds_(compute_thresholds(params)) {}
+    : params_(params),
+      thresholds_(compute_thresholds(params)),
+      tracker_(params.control_dt_s, 0.3, 6.0),
+      memory_(std::max<int64_t>(
+          1, static_cast<int64_t>(std::lround(params.guard_memory_s / params.control_dt_s)))) {}
+
+MovingAction FleetController::assess_moving(const Observation& o) const {
+  const ControllerParams& p = params_;
+  const auto& motion = tracker_.motion();
+  bool wait = false;
+  bool back_off = false;
+  bool side_threat = false;
+  for (int i = 0; i < kSensorCount; ++i) {
+    const RayReading& ray = o.rays[static_cast<size_t>(i)];
+    if (ray.hit != HitKind::kMoving) continue;
+    const RayMotion& m = motion[static_cast<size_t>(i)];
+    const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
+    const bool in_range = ray.range_m < ray_threshold_m(thresholds_, i, ray.hit);
+    const bool approaching = m.valid && m.approach_mps > p.approach_eps_mps;
+    const double reach_s = approaching ? clearance_m / m.approach_mps : 1e9;
+    if (i == kLeft || i == kRight) {
+      side_threat = side_threat || (approaching && reach_s < p.side_threat_time_s);
+      continue;
+    }
+    if (approaching && clearance_m < p.moving_danger_m) {
+      back_off = true;
+    } else if (in_range && (i == kFront || reach_s < p.yield_time_s ||
+                            (!m.valid && clearance_m < p.dynamic_factor * thresholds_.short_m))) {
+      // In the path, reaching it soon, or near and not yet measured: don't drive into it.
+      wait = true;
+    }
+  }
+  if (back_off) return MovingAction::kBackOff;
+  if (side_threat) return wait ? MovingAction::kBackOff : MovingAction::kClearLane;
+  return wait ? MovingAction::kWait : MovingAction::kNone;
+}
+
+std::optional<Command> FleetController::respond_to_moving(const Observation& o, uint32_t mask) {
+  const ControllerParams& p = params_;
+  MovingAction action = assess_moving(o);
+  // The side rays lose an obstacle the robot is driving past: keep clearing
+  // its lane for a while, heading held so the rear does not swing into it.
+  if (action == MovingAction::kClearLane) {
+    clear_ticks_left_ = static_cast<int64_t>(std::ceil(p.side_hold_s / p.control_dt_s));
+  } else if (clear_ticks_left_ > 0) {
+    --clear_ticks_left_;
+    if (action == MovingAction::kNone) action = MovingAction::kClearLane;
+  }
+  // Rays flicker on and off a passing obstacle: a wait lasts wait_hold_s.
+  if (action == MovingAction::kWait) {
+    wait_hold_left_ = static_cast<int64_t>(std::ceil(p.wait_hold_s / p.control_dt_s));
+  } else if (wait_hold_left_ > 0) {
+    --wait_hold_left_;
+    if (action == MovingAction::kNone) action = MovingAction::kWait;
+  }
+  wait_ticks_ = action == MovingAction::kWait ? wait_ticks_ + 1 : 0;
+  // Something that stays in the way is an obstacle, not traffic to wait for.
+  if (action == MovingAction::kWait &&
+      static_cast<double>(wait_ticks_) * p.control_dt_s > p.moving_wait_max_s) {
+    action = MovingAction::kNone;
+  }
+  // Something close on a side a moment ago may be behind the robot now,
+  // where no ray looks: don't back into it.
+  bool side_close = false;
+  for (int i : {kLeft, kRight}) {
+    const RayReading& ray = o.rays[static_cast<size_t>(i)];
+    side_close = side_close || (ray.hit == HitKind::kMoving &&
+                                ray.range_m - p.robot_half_extent_m < p.moving_danger_m + 1.0);
+  }
+  if (side_close) {
+    behind_ticks_left_ = static_cast<int64_t>(std::ceil(p.side_hold_s / p.control_dt_s));
+  } else if (behind_ticks_left_ > 0) {
+    --behind_ticks_left_;
+  }
+  if (action == MovingAction::kBackOff && behind_ticks_left_ > 0 && !side_close) {
+    action = MovingAction::kWait;
+  }
+  // Leaving a lane forward needs the way ahead free of static hits.
+  if (action == MovingAction::kClearLane && (mask & kLevel1Mask) != 0) {
+    action = MovingAction::kBackOff;
+  }
+  moving_action_ = action;
+  if (action == MovingAction::kNone) return std::nullopt;
+  Command command;
+  command.linear_damping = p.damping_avoid;
+  const double error_rad = heading_error_rad(o);
+  switch (action) {
+    case MovingAction::kWait:
+      command.behavior = Behavior::kStop;
+      command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
+      command.forward_force_n = speed_force_n(0.0, o.forward_speed_mps, p.damping_avoid, p);
+      break;
+    case MovingAction::kBackOff:
+      command.behavior = Behavior::kBackwardMove;
+      command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
+      command.forward_force_n =
+          speed_force_n(-p.moving_back_off_mps, o.forward_speed_mps, p.damping_avoid, p);
+      break;
+    default:
+      command.behavior = Behavior::kForwardMove;
+      command.linear_damping = p.damping_goal;
+      command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
+      command.forward_force_n = speed_force_n(p.v_max_mps, o.forward_speed_mps, p.damping_goal, p);
+      break;
+  }
+  return command;
+}
 
 Command fleet_goal_seeking(const ControllerParams& p, const Observation& o) {
   const double error_rad = heading_error_rad(o);
@@ -246,10 +353,23 @@ Command FleetController::follow_wall(const Observation& o) const {
 
 Command FleetController::step(const Observation& o) {
   check_observation(o);
+  tracker_.update(o);
+  memory_.update(o);
   // Static hits behind the goal do not count: the goal may touch a face.
-  const uint32_t mask =
+  uint32_t mask =
       active_mask(thresholds_, o.rays) & ~behind_goal_mask(o, params_.goal_behind_margin_m);
-  const uint32_t dynamic = dynamic_mask(thresholds_, o.rays);
+  uint32_t dynamic = dynamic_mask(thresholds_, o.rays);
+  if (params_.moving_avoid) {
+    // Moving hits are handled by respond_to_moving, not by Table 3.1.
+    uint32_t moving = 0;
+    for (int i = 0; i < kSensorCount; ++i) {
+      if (o.rays[static_cast<size_t>(i)].hit == HitKind::kMoving) moving |= bit(i);
+    }
+    if (wait_ticks_ * params_.control_dt_s <= params_.moving_wait_max_s) {
+      mask &= ~moving;
+      dynamic &= ~moving;
+    }
+  }
   const uint32_t static_mask = mask & ~dynamic;
   const double distance_m = distance_to_goal_m(o);
 
@@ -257,16 +377,27 @@ Command FleetController::step(const Observation& o) {
   if (distance_m <= params_.goal_tolerance_m) {
     command = stop_at_goal(params_, o);
   } else {
-    if (mode_ == FleetMode::kSeek) {
+    if (moving_action_ != MovingAction::kNone) {
+      // Waiting for traffic is not being stuck.
+      reset_progress(std::min(distance_m, best_distance_m_ < 0.0 ? distance_m : best_distance_m_));
+    } else if (mode_ == FleetMode::kSeek) {
       track_progress(distance_m, static_mask);
       maybe_start_following(o, distance_m, static_mask);
     } else {
       maybe_stop_following(o, distance_m, mask);
     }
     const bool dynamic_close = (dynamic & kLevel1Mask) != 0;
-    command =
-        mode_ == FleetMode::kFollow && !dynamic_close ? follow_wall(o) : seek(o, mask, dynamic);
+    const std::optional<Command> yielded =
+        params_.moving_avoid ? respond_to_moving(o, mask) : std::nullopt;
+    if (yielded) {
+      command = *yielded;
+    } else {
+      command =
+          mode_ == FleetMode::kFollow && !dynamic_close ? follow_wall(o) : seek(o, mask, dynamic);
+    }
   }
+  apply_hull_guard(params_, memory_.local_points(o), o.yaw_rate_radps, o.forward_speed_mps,
+                   command);
   apply_very_close(params_, o.rays, command);
   clamp_command(params_, command);
   command.active_rays_mask = mask;

@@ -4,18 +4,28 @@
 //  - keep-right for robots and moving obstacles ahead (the front ray sees
 //    them at the long threshold), slower speed near them;
 //  - a front-only static hit turns towards the goal's side;
+//  - moving obstacles: the change of range between ticks tells an approaching
+//    one from a receding one; wait for one crossing ahead, back off from one
+//    approaching ahead, leave the lane of one approaching a side;
+//  - a hull guard: remembered static hits veto turns and pushes into them;
 //  - escape from traps: avoiding without progress for stuck_time_s starts a
 //    bug-style wall following that remembers the goal distance at entry and
 //    leaves only once it is leave_margin_m closer with the goal way clear.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "agent/controller/controller.h"
+#include "agent/controller/hull_guard.h"
+#include "agent/controller/range_rate.h"
 
 namespace fleet::agent {
 
 enum class FleetMode { kSeek, kFollow };
+
+// What the moving-obstacle layer decided this tick.
+enum class MovingAction { kNone, kWait, kBackOff, kClearLane };
 
 class FleetController : public Controller {
  public:
@@ -26,6 +36,7 @@ class FleetController : public Controller {
   // For tests and logs.
   FleetMode mode() const { return mode_; }
   int follow_side() const { return follow_side_; }  // +1: wall on the left, -1: on the right
+  MovingAction moving_action() const { return moving_action_; }
 
  private:
   void track_progress(double distance_m, uint32_t static_mask);
@@ -38,6 +49,8 @@ class FleetController : public Controller {
   bool dynamic_ahead(const Observation& observation) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);
+  MovingAction assess_moving(const Observation& observation) const;
+  std::optional<Command> respond_to_moving(const Observation& observation, uint32_t mask);
 
   ControllerParams params_;
   Thresholds thresholds_;
@@ -50,6 +63,13 @@ class FleetController : public Controller {
   double entry_distance_m_{0.0};
   int64_t follow_ticks_{0};
   int64_t yield_ticks_left_{0};  // keep-right stays on this many more ticks
+  RangeRateTracker tracker_;
+  StaticHitMemory memory_;
+  MovingAction moving_action_{MovingAction::kNone};
+  int64_t clear_ticks_left_{0};  // keep leaving a lane this many more ticks
+  int64_t wait_hold_left_{0};    // keep waiting this many more ticks
+  int64_t behind_ticks_left_{0};  // a moving obstacle may be behind for this many ticks
+  int64_t wait_ticks_{0};  // consecutive ticks spent waiting for moving obstacles
 };
 
 // Fleet goal seeking: on-the-spot turn outside drive_cone_deg, else steer

@@ -74,11 +74,13 @@ TEST_F(AgentFleetControllerTest, StaticFrontHitTurnsTowardsTheGoalSide) {
   EXPECT_LT(dut_.step(o).turn_force_n, 0.0);
 }
 
-TEST_F(AgentFleetControllerTest, SlowsDownNearAMovingObstacle) {
+TEST_F(AgentFleetControllerTest, SlowsDownNearAMovingObstacleWithoutTheMovingLayer) {
+  params_.moving_avoid = false;
+  FleetController plain(params_);
   Observation o = clear_observation();
   o.forward_speed_mps = 1.0;
   hit(o, kRight, 5.0, HitKind::kMoving);  // inside the doubled side threshold
-  const Command c = dut_.step(o);
+  const Command c = plain.step(o);
   EXPECT_EQ(c.behavior, Behavior::kFollowWall);
   EXPECT_LE(c.forward_force_n, 10.0 * 5.0 * 1.2 * 0.5 + 1e-9);
 }

@@ -98,6 +98,13 @@ double PlanarSim::cast(const SimRobot& self, double angle_rad, double max_range_
       hit = HitKind::kStatic;
     }
   }
+  for (const SimMovingBox& moving : moving_) {
+    const double t = ray_box(self.position_m, dir, moving.box);
+    if (t < best) {
+      best = t;
+      hit = HitKind::kMoving;
+    }
+  }
   for (const SimRobot& other : robots_) {
     if (&other == &self) continue;
     const double t = ray_box(self.position_m, dir, robot_box(other));
@@ -140,19 +147,38 @@ void PlanarSim::integrate(SimRobot& robot, const Command& command) const {
 
 void PlanarSim::count_collisions() {
   const size_t n = robots_.size();
-  const size_t pairs = n * (n + boxes_.size());
-  if (touching_.size() != pairs) touching_.assign(pairs, false);
+  const size_t others = n + boxes_.size() + moving_.size();
+  if (touching_.size() != n * others) touching_.assign(n * others, false);
   for (size_t i = 0; i < n; ++i) {
     const SimBox me = robot_box(robots_[i]);
-    for (size_t j = 0; j < n + boxes_.size(); ++j) {
+    for (size_t j = 0; j < others; ++j) {
       if (j == i) continue;
       const bool is_robot = j < n;
-      const bool now = overlap(me, is_robot ? robot_box(robots_[j]) : boxes_[j - n]);
-      const size_t key = i * (n + boxes_.size()) + j;
+      const bool is_static = !is_robot && j < n + boxes_.size();
+      const SimBox& other = is_robot    ? robot_box(robots_[j])
+                            : is_static ? boxes_[j - n]
+                                        : moving_[j - n - boxes_.size()].box;
+      const bool now = overlap(me, other);
+      const size_t key = i * others + j;
       if (now && !touching_[key]) {
-        (is_robot ? robots_[i].robot_collisions : robots_[i].static_collisions) += 1;
+        (is_robot ? robots_[i].robot_collisions
+                  : (is_static ? robots_[i].static_collisions : robots_[i].moving_collisions)) += 1;
       }
       touching_[key] = now;
+    }
+  }
+}
+
+void PlanarSim::move_obstacles() {
+  for (SimMovingBox& m : moving_) {
+    const Eigen::Vector2d target = m.direction > 0 ? m.to_m : m.from_m;
+    const Eigen::Vector2d delta = target - m.box.center_m;
+    const double step_m = m.speed_mps * kDt;
+    if (delta.norm() <= step_m) {
+      m.box.center_m = target;
+      m.direction = -m.direction;
+    } else {
+      m.box.center_m += delta.normalized() * step_m;
     }
   }
 }
@@ -173,6 +199,7 @@ void PlanarSim::step() {
   for (size_t i = 0; i < robots_.size(); ++i) {
     if (!robots_[i].reached) integrate(robots_[i], commands[i]);
   }
+  move_obstacles();
   time_s_ += kDt;
   count_collisions();
   for (SimRobot& robot : robots_) {

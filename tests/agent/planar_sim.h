@@ -20,6 +20,16 @@ struct SimBox {
   double yaw_rad{0.0};
 };
 
+// A box shuttling at constant speed between two points (the world's
+// back-and-forth pattern); rays report it as HitKind::kMoving.
+struct SimMovingBox {
+  SimBox box;
+  Eigen::Vector2d from_m{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d to_m{Eigen::Vector2d::Zero()};
+  double speed_mps{1.0};
+  int direction{1};  // +1: towards to_m
+};
+
 struct SimRobot {
   Eigen::Vector2d position_m{Eigen::Vector2d::Zero()};
   Eigen::Vector2d velocity_mps{Eigen::Vector2d::Zero()};  // world frame
@@ -31,6 +41,7 @@ struct SimRobot {
   double time_to_goal_s{0.0};
   int static_collisions{0};
   int robot_collisions{0};
+  int moving_collisions{0};
   double min_clearance_m{1e9};  // smallest ray range minus hull offset seen
 };
 
@@ -43,6 +54,8 @@ class PlanarSim {
   static constexpr double kGoalRadius = 1.0;
 
   void add_box(const SimBox& box) { boxes_.push_back(box); }
+  // The box starts at its `box.center_m` and heads for to_m first.
+  void add_moving(const SimMovingBox& moving) { moving_.push_back(moving); }
   // Returns the robot's index in robots().
   size_t add_robot(Eigen::Vector2d start, double yaw_rad, Eigen::Vector2d goal,
                    std::unique_ptr<Controller> controller);
@@ -60,8 +73,10 @@ class PlanarSim {
   double cast(const SimRobot& self, double angle_rad, double max_range_m, HitKind& hit) const;
   void integrate(SimRobot& robot, const Command& command) const;
   void count_collisions();
+  void move_obstacles();
 
   std::vector<SimBox> boxes_;
+  std::vector<SimMovingBox> moving_;
   std::vector<SimRobot> robots_;
   double time_s_{0.0};
   std::vector<bool> touching_;  // per pair key, so a long contact counts once

@@ -1,0 +1,91 @@
+#include "agent/controller/hull_guard.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <stdexcept>
+
+#include "agent/controller/control_math.h"
+#include "agent/controller/thresholds.h"
+
+namespace fleet::agent {
+
+StaticHitMemory::StaticHitMemory(int64_t keep_ticks) : keep_ticks_(keep_ticks) {
+  if (keep_ticks < 1) throw std::invalid_argument("static hit memory needs keep_ticks >= 1");
+}
+
+void StaticHitMemory::update(const Observation& o) {
+  ++tick_;
+  for (const RayReading& ray : o.rays) {
+    if (ray.hit != HitKind::kStatic) continue;
+    const double a = o.yaw_rad + ray.angle_rad;
+    points_.push_back(
+        {Eigen::Vector2d(o.x_m + ray.range_m * std::cos(a), o.y_m + ray.range_m * std::sin(a)),
+         tick_});
+  }
+  while (!points_.empty() && points_.front().tick <= tick_ - keep_ticks_) points_.pop_front();
+}
+
+std::vector<Eigen::Vector2d> StaticHitMemory::local_points(const Observation& o) const {
+  const Eigen::Matrix2d to_robot = Eigen::Rotation2Dd(o.yaw_rad).toRotationMatrix().transpose();
+  const Eigen::Vector2d origin(o.x_m, o.y_m);
+  std::vector<Eigen::Vector2d> local;
+  local.reserve(points_.size());
+  for (const Stamped& p : points_) local.push_back(to_robot * (p.world_m - origin));
+  return local;
+}
+
+bool forward_blocked(const std::vector<Eigen::Vector2d>& points, double half_m, double margin_m) {
+  for (const Eigen::Vector2d& p : points) {
+    if (p.x() > half_m - 0.05 && p.x() < half_m + margin_m &&
+        std::abs(p.y()) < half_m + 0.5 * margin_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool turn_blocked(const std::vector<Eigen::Vector2d>& points, double half_m, double margin_m,
+                  int direction, double look_ahead_rad) {
+  const double reach_m = half_m * std::sqrt(2.0) + margin_m;
+  constexpr int kSamples = 6;
+  for (const Eigen::Vector2d& p : points) {
+    const double rho = p.norm();
+    if (rho > reach_m) continue;
+    const double phi = std::atan2(p.y(), p.x());
+    // Turning the robot by +delta moves a fixed point to the relative angle phi - delta.
+    const double now = hull_offset_m(half_m, phi);
+    for (int k = 1; k <= kSamples; ++k) {
+      const double delta = direction * look_ahead_rad * k / kSamples;
+      const double later = hull_offset_m(half_m, phi - delta);
+      // Only a hull that grows towards the point closes in on it.
+      if (later > now && later + margin_m > rho) return true;
+    }
+  }
+  return false;
+}
+
+bool apply_hull_guard(const ControllerParams& p, const std::vector<Eigen::Vector2d>& points,
+                      double yaw_rate_radps, double forward_speed_mps, Command& command) {
+  bool changed = false;
+  const int direction = command.turn_force_n > 0.0 ? 1 : (command.turn_force_n < 0.0 ? -1 : 0);
+  const int spinning = yaw_rate_radps > 0.05 ? 1 : (yaw_rate_radps < -0.05 ? -1 : 0);
+  const bool turn_in = (direction != 0 && turn_blocked(points, p.robot_half_extent_m,
+                                                       p.guard_margin_m, direction,
+                                                       p.guard_turn_rad)) ||
+                       (spinning != 0 && turn_blocked(points, p.robot_half_extent_m,
+                                                      p.guard_margin_m, spinning,
+                                                      p.guard_turn_rad));
+  if (turn_in) {
+    command.turn_force_n = yaw_rate_turn_force_n(0.0, yaw_rate_radps, p);
+    changed = true;
+  }
+  if (command.forward_force_n > 0.0 &&
+      forward_blocked(points, p.robot_half_extent_m, p.guard_margin_m)) {
+    command.forward_force_n =
+        speed_force_n(-p.back_off_mps, forward_speed_mps, command.linear_damping, p);
+    changed = true;
+  }
+  return changed;
+}
+
+}  // namespace fleet::agent

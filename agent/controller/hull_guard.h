@@ -1,0 +1,54 @@
+// A short memory of where the rays hit static things, and a guard that keeps
+// the square hull from being turned or pushed into them. Seven rays leave
+// blind sectors of 45 deg: a cube's corner between the front ray and a
+// diagonal is invisible now but was seen a moment ago by a sweeping ray.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "agent/controller/controller_params.h"
+#include "agent/controller/observation.h"
+
+namespace fleet::agent {
+
+class StaticHitMemory {
+ public:
+  // Keeps the hit points of the last keep_ticks observations (>= 1).
+  explicit StaticHitMemory(int64_t keep_ticks);
+
+  // Adds this observation's static hits (world frame) and forgets old ones.
+  void update(const Observation& observation);
+  // The remembered points in the robot frame of `observation` (x forward, y left).
+  std::vector<Eigen::Vector2d> local_points(const Observation& observation) const;
+  size_t size() const { return points_.size(); }
+
+ private:
+  struct Stamped {
+    Eigen::Vector2d world_m;
+    int64_t tick;
+  };
+  int64_t keep_ticks_;
+  int64_t tick_{0};
+  std::deque<Stamped> points_;
+};
+
+// True when a point lies ahead of the front face, within margin_m of it and
+// inside the robot's width (plus the margin).
+bool forward_blocked(const std::vector<Eigen::Vector2d>& points, double half_extent_m,
+                     double margin_m);
+
+// True when turning by up to look_ahead_rad in `direction` (+1 left, -1 right)
+// brings the hull within margin_m of a point.
+bool turn_blocked(const std::vector<Eigen::Vector2d>& points, double half_extent_m,
+                  double margin_m, int direction, double look_ahead_rad);
+
+// Stops a turn or a forward push that the points block: the yaw rate is
+// braked to zero and the forward push becomes a back-off. Returns true when
+// it changed the command.
+bool apply_hull_guard(const ControllerParams& params, const std::vector<Eigen::Vector2d>& points,
+                      double yaw_rate_radps, double forward_speed_mps, Command& command);
+
+}  // namespace fleet::agent
