@@ -65,7 +65,11 @@ double BodyGrid::clearance_m(const OrientedRect& hull, int self) const {
   const int cy = cell_y(hull.center_m.y());
   const double hull_radius = hull.bounding_radius_m();
   const int max_ring = std::max(nx_, ny_);
-  const auto consider = [&](const OrientedRect& other) { best = std::min(best, rect_distance_m(hull, other)); };
+  const auto consider = [&](const OrientedRect& other) {
+    // Bounding circles first: the exact test only where it could beat the best.
+    const double lower_bound = (other.center_m - hull.center_m).norm() - other.bounding_radius_m() - hull_radius;
+    if (lower_bound < best) best = std::min(best, rect_distance_m(hull, other));
+  };
   for (int ring = 0; ring <= max_ring; ++ring) {
     // Everything not yet visited lies outside the block of rings < ring.
     if (best <= ring * cell_m_ - cell_m_ - hull_radius) break;
