@@ -256,7 +256,7 @@ def format_report(doc):
     render = doc["render"]
     lines += ["", f"renderer ({render.get('size', '1280x720')}, {render.get('frames', '?')} "
                   f"frames): {_num(render.get('fps_raw'))} fps without video encoding "
-                  f"(PNG frames), "
+                  f"(--null: rendering alone), "
                   f"{_num(render.get('fps_encoded'))} fps with H.264 encoding"]
     memory = doc["memory"]
     lines.append(f"memory (peak RSS): world alone at N=1000 "

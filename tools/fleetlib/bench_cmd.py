@@ -28,8 +28,8 @@ DESCRIPTION = """Measures, one after another, on the thesis arena (240 static bo
   4. lockstep end to end: tools/fleet run thesis_arena with N agent processes, N = 1, 10, 50, 100
      (quick: 1, 10), ticks/s and the per-tick latency from summary.json; when the launcher has
      --lanes, once more with --lanes 0 (every robot on one multicast port: the N^2 curve);
-  5. the renderer: fleet-render at 1280x720 over the 10-agent lockstep log, PNG frames (no video
-     encoding) and H.264 MP4.
+  5. the renderer: fleet-render at 1280x720 over the 10-agent lockstep log, --null (rendering
+     alone, nothing written) and H.264 MP4.
 docs/BENCHMARKS.md explains every figure.
 Writes DIR/bench.json, DIR/scaling.png and every run under DIR/runs/; prints the tables and which
 targets are met. A full run copies its plot to docs/bench/scaling.png. Exit 0 when every
