@@ -31,8 +31,7 @@ std::string host_name() {
   return name;
 }
 
-Observation to_observation(const fleet::robot_sensors_t& msg) {
-  Observation obs;
+void to_observation(const fleet::robot_sensors_t& msg, Observation& obs) {
   obs.x_m = msg.x_m;
   obs.y_m = msg.y_m;
   obs.yaw_rad = msg.yaw_rad;
@@ -46,7 +45,6 @@ Observation to_observation(const fleet::robot_sensors_t& msg) {
     const fleet::ray_reading_t& r = msg.rays[i];
     obs.rays[i] = {r.angle_rad, r.max_range_m, r.range_m, static_cast<HitKind>(r.hit_kind)};
   }
-  return obs;
 }
 
 class AgentProcess {
@@ -156,7 +154,8 @@ class AgentProcess {
       robot_lane_->publish(transport::command_channel(options_.robot_id), &last_command_);
       return;
     }
-    const Observation obs = to_observation(msg);
+    Observation& obs = observation_;  // reused: no allocation per tick
+    to_observation(msg, obs);
     Command command;
     try {
       if (!rays_checked_) {
@@ -194,6 +193,7 @@ class AgentProcess {
   std::unique_ptr<Controller> controller_;
   ControllerParams params_;
   fleet::robot_command_t last_command_;
+  Observation observation_;
   bool welcomed_{false};
   bool rays_checked_{false};
   int64_t last_tick_{-1};

@@ -484,7 +484,7 @@ class WorldProcess {
     }
     const double c = std::cos(pose.yaw_rad);
     const double s = std::sin(pose.yaw_rad);
-    fleet::robot_sensors_t msg;
+    fleet::robot_sensors_t& msg = sensors_msg_;  // reused: its ray array keeps its capacity
     msg.utime = sim_utime(world_.sim_time_s());
     msg.run_id = run_id_;
     msg.tick = tick_;
@@ -632,6 +632,7 @@ class WorldProcess {
   std::vector<int64_t> sensed_tick_;
   std::vector<BodySnapshot> bodies_;
   fleet::world_state_t world_msg_;
+  fleet::robot_sensors_t sensors_msg_;
   CommandLimits limits_;
   RejectionCounts rejected_;
   int64_t tick_{0};
