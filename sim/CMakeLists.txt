@@ -1,3 +1,4 @@
+add_subdirectory(geometry)
 add_subdirectory(scenario)
 add_subdirectory(world)
 add_subdirectory(runner)

@@ -12,32 +12,25 @@ constexpr double kTouchTolerance_m = 1e-9;
 // A box spanning more cells than this is kept on a short always-checked list.
 constexpr int64_t kMaxCellsPerBox = 4096;
 
-Eigen::Vector2d axis_x(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
-Eigen::Vector2d axis_y(double yaw_rad) { return {-std::sin(yaw_rad), std::cos(yaw_rad)}; }
-
-double projected_radius(const Footprint& f, const Eigen::Vector2d& axis) {
-  return f.half_extents_m.x() * std::abs(axis_x(f.yaw_rad).dot(axis)) +
-         f.half_extents_m.y() * std::abs(axis_y(f.yaw_rad).dot(axis));
-}
-
 }  // namespace
 
 Footprint box_footprint(const BoxSpec& box) {
-  return {box.center_m.head<2>(), box.half_extents_m.head<2>(), box.yaw_rad,
-          box.center_m.z() - box.half_extents_m.z(), box.center_m.z() + box.half_extents_m.z()};
+  return {{box.center_m.head<2>(), box.half_extents_m.head<2>(), box.yaw_rad},
+          box.center_m.z() - box.half_extents_m.z(),
+          box.center_m.z() + box.half_extents_m.z()};
 }
 
 Footprint robot_footprint(const RobotBodySpec& body, const Eigen::Vector2d& center_m,
                           double yaw_rad) {
-  return {center_m, body.half_extents_m.head<2>(), yaw_rad, 0.0, 2.0 * body.half_extents_m.z()};
+  return {{center_m, body.half_extents_m.head<2>(), yaw_rad}, 0.0, 2.0 * body.half_extents_m.z()};
 }
 
 Footprint moving_footprint(const MovingObstacleSpec& moving, const Eigen::Vector2d& center_m) {
-  return {center_m, moving.half_extents_m.head<2>(), 0.0, 0.0, 2.0 * moving.half_extents_m.z()};
+  return {{center_m, moving.half_extents_m.head<2>(), 0.0}, 0.0, 2.0 * moving.half_extents_m.z()};
 }
 
 Aabb2 bounds(const Footprint& f) {
-  const Eigen::Vector2d reach{projected_radius(f, {1.0, 0.0}), projected_radius(f, {0.0, 1.0})};
+  const Eigen::Vector2d reach = aabb_half_extents_m(f);
   return {f.center_m - reach, f.center_m + reach};
 }
 
@@ -46,25 +39,11 @@ bool heights_overlap(const Footprint& a, const Footprint& b) {
 }
 
 bool rectangles_overlap(const Footprint& a, const Footprint& b) {
-  const Eigen::Vector2d d = b.center_m - a.center_m;
-  const Eigen::Vector2d axes[] = {axis_x(a.yaw_rad), axis_y(a.yaw_rad), axis_x(b.yaw_rad),
-                                  axis_y(b.yaw_rad)};
-  for (const Eigen::Vector2d& axis : axes) {
-    if (std::abs(d.dot(axis)) >=
-        projected_radius(a, axis) + projected_radius(b, axis) - kTouchTolerance_m) {
-      return false;
-    }
-  }
-  return true;
+  return rects_overlap(a, b, kTouchTolerance_m);
 }
 
 double signed_distance(const Footprint& f, const Eigen::Vector2d& point_m) {
-  const Eigen::Vector2d d = point_m - f.center_m;
-  const Eigen::Vector2d local{d.dot(axis_x(f.yaw_rad)), d.dot(axis_y(f.yaw_rad))};
-  const Eigen::Vector2d q = local.cwiseAbs() - f.half_extents_m;
-  const double outside = q.cwiseMax(0.0).norm();
-  const double inside = std::min(std::max(q.x(), q.y()), 0.0);
-  return outside + inside;
+  return signed_distance_m(f, point_m);
 }
 
 FootprintGrid::FootprintGrid(double cell_m) : cell_m_(cell_m) {

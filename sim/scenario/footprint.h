@@ -8,14 +8,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sim/geometry/planar_geometry.h"
 #include "sim/scenario/scenario.h"
 
 namespace fleet::sim {
 
-struct Footprint {
-  Eigen::Vector2d center_m{Eigen::Vector2d::Zero()};
-  Eigen::Vector2d half_extents_m{Eigen::Vector2d::Ones()};
-  double yaw_rad{0.0};
+// The rectangle on the floor (sim/geometry) plus the height band it occupies.
+struct Footprint : OrientedRect {
   double z_min_m{0.0};  // height band, so a buried or floating box is not in a robot's way
   double z_max_m{0.0};
 };

@@ -3,11 +3,10 @@ add_library(fleet_world STATIC
   body_grid.cc
   contact_tracker.cc
   moving_path.cc
-  planar_geometry.cc
   robot_metrics.cc
   sensor_noise.cc
   world.cc
 )
 target_include_directories(fleet_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fleet_world PUBLIC PkgConfig::EIGEN PkgConfig::ODE)
+target_link_libraries(fleet_world PUBLIC fleet_geometry fleet_scenario PkgConfig::EIGEN PkgConfig::ODE)
 fleet_warnings(fleet_world)

@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "sim/world/planar_geometry.h"
+#include "sim/geometry/planar_geometry.h"
 
 namespace fleet::sim {
 

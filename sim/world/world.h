@@ -24,7 +24,7 @@
 #include "sim/world/body_grid.h"
 #include "sim/world/contact_tracker.h"
 #include "sim/world/moving_path.h"
-#include "sim/world/planar_geometry.h"
+#include "sim/geometry/planar_geometry.h"
 
 struct dxGeom;  // ODE's geom, kept out of this header
 

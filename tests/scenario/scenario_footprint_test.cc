@@ -11,7 +11,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 Footprint square(double x, double y, double half, double yaw = 0.0) {
-  return {{x, y}, {half, half}, yaw, 0.0, 2.0};
+  return {{{x, y}, {half, half}, yaw}, 0.0, 2.0};
 }
 
 TEST(ScenarioFootprint, SignedDistanceOutsideInsideAndOnTheFace) {

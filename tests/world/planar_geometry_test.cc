@@ -1,4 +1,4 @@
-#include "sim/world/planar_geometry.h"
+#include "sim/geometry/planar_geometry.h"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/world/planar_geometry.h"
+#include "sim/geometry/planar_geometry.h"
 #include "sim/world/world.h"
 #include "tests/world/world_fixtures.h"
 

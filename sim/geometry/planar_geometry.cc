@@ -1,4 +1,4 @@
-#include "sim/world/planar_geometry.h"
+#include "sim/geometry/planar_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +37,37 @@ bool segments_intersect(const Eigen::Vector2d& p1, const Eigen::Vector2d& p2, co
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
+Eigen::Vector2d axis_x(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
+Eigen::Vector2d axis_y(double yaw_rad) { return {-std::sin(yaw_rad), std::cos(yaw_rad)}; }
+
+double projected_radius(const OrientedRect& rect, const Eigen::Vector2d& axis) {
+  return rect.half_extents_m.x() * std::abs(axis_x(rect.yaw_rad).dot(axis)) +
+         rect.half_extents_m.y() * std::abs(axis_y(rect.yaw_rad).dot(axis));
+}
+
 }  // namespace
+
+Eigen::Vector2d aabb_half_extents_m(const OrientedRect& rect) {
+  return {projected_radius(rect, {1.0, 0.0}), projected_radius(rect, {0.0, 1.0})};
+}
+
+bool rects_overlap(const OrientedRect& a, const OrientedRect& b, double touching_m) {
+  const Eigen::Vector2d d = b.center_m - a.center_m;
+  const Eigen::Vector2d axes[] = {axis_x(a.yaw_rad), axis_y(a.yaw_rad), axis_x(b.yaw_rad), axis_y(b.yaw_rad)};
+  for (const Eigen::Vector2d& axis : axes) {
+    if (std::abs(d.dot(axis)) >= projected_radius(a, axis) + projected_radius(b, axis) - touching_m) return false;
+  }
+  return true;
+}
+
+double signed_distance_m(const OrientedRect& rect, const Eigen::Vector2d& point_m) {
+  const Eigen::Vector2d d = point_m - rect.center_m;
+  const Eigen::Vector2d local{d.dot(axis_x(rect.yaw_rad)), d.dot(axis_y(rect.yaw_rad))};
+  const Eigen::Vector2d q = local.cwiseAbs() - rect.half_extents_m;
+  const double outside = q.cwiseMax(0.0).norm();
+  const double inside = std::min(std::max(q.x(), q.y()), 0.0);
+  return outside + inside;
+}
 
 std::array<Eigen::Vector2d, 4> OrientedRect::corners() const {
   const Eigen::Matrix2d r = rotation(yaw_rad);
