@@ -93,8 +93,9 @@ int Child::terminate(double grace_s) {
 std::string unique_lcm_url() {
   static std::atomic<int> counter{0};
   const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-  // Room above the port for a run's lanes (fleet-sim --lanes).
-  const int port = 20000 + static_cast<int>((static_cast<long long>(getpid()) * 7919 + counter++ * 104729 + now) % 39000);
+  // Below Linux's ephemeral ports (32768-60999, where a send socket could already hold it), with
+  // room above for a run's lanes (fleet-sim --lanes).
+  const int port = 10000 + static_cast<int>((static_cast<long long>(getpid()) * 7919 + counter++ * 104729 + now) % 18000);
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0&recv_buf_size=8388608";
 }
 

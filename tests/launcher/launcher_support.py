@@ -112,7 +112,8 @@ class LauncherTestCase(unittest.TestCase):
         return json.loads(path.read_text()) if path.exists() else None
 
     def recorded_pids(self):
-        return [int(p.read_text()) for p in self.rec.glob("*.pid")]
+        # A fake writes its pid file as it starts: an empty one is not written yet.
+        return [int(text) for text in (p.read_text().strip() for p in self.rec.glob("*.pid")) if text]
 
     def assert_nothing_left(self, url):
         """No process of this run is alive."""

@@ -43,7 +43,7 @@ class RealRun(unittest.TestCase):
         self.assertEqual(processes_mentioning(url), [], f"a process on {url} outlived the run")
 
     def test_empty_arena_run_completes_with_summary_and_log(self):
-        url = f"udpm://239.255.76.67:{20000 + os.getpid() % 40000}?ttl=0"
+        url = f"udpm://239.255.76.67:{10000 + os.getpid() % 18000}?ttl=0"
         result = self.fleet("run", "empty", "--out", str(self.out), "--max-time", "60",
                             "--lcm-url", url)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
@@ -63,7 +63,7 @@ class RealRun(unittest.TestCase):
         self.assertFalse((self.out / "run.lcmlog").exists())
 
     def test_sigint_mid_run_leaves_no_process(self):
-        url = f"udpm://239.255.76.67:{20000 + (os.getpid() + 7) % 40000}?ttl=0"
+        url = f"udpm://239.255.76.67:{10000 + (os.getpid() + 7) % 18000}?ttl=0"
         launcher = subprocess.Popen(
             [sys.executable, str(FLEET), "run", "circle_8", "--out", str(self.out),
              "--lcm-url", url, "--mode", "realtime"],

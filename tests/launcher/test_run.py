@@ -36,7 +36,7 @@ class RunCompletes(LauncherTestCase):
         run_id = sim[sim.index("--run-id") + 1]
         self.assertRegex(url, r"^udpm://239\.255\.76\.67:\d+\?ttl=0&recv_buf_size=8388608$")
         port = int(re.search(r":(\d+)\?", url).group(1))
-        self.assertTrue(20000 <= port < 60000)
+        self.assertTrue(10000 <= port < 28000)
         self.assertRegex(run_id, r"^[0-9a-f]{12}$")
         for flag, value in (("--scenario", str(self.scenario)), ("--agents", "2"),
                             ("--seed", "7"), ("--mode", "realtime"), ("--max-time", "12.5"),

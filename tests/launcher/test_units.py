@@ -79,7 +79,7 @@ class LcmUrls(unittest.TestCase):
         for url in urls:
             group, port, ttl = lcm_util.udpm_endpoint(url)
             self.assertEqual((group, ttl), ("239.255.76.67", 0))
-            self.assertTrue(20000 <= port < 60000)
+            self.assertTrue(10000 <= port < 28000)
             self.assertTrue(url.endswith("?ttl=0&recv_buf_size=8388608"))
 
     def test_default_generator_differs_between_calls(self):

@@ -208,7 +208,7 @@ int do_main(int argc, char** argv) {
   if (count < 1) throw fleet::transport::FlagError("--count: expected an integer >= 1");
   if (warmup < 0) throw fleet::transport::FlagError("--warmup: expected an integer >= 0");
   const std::string url = flags.get_or(
-      "lcm-url", "udpm://239.255.76.67:" + std::to_string(20000 + getpid() % 20000) + "?ttl=0");
+      "lcm-url", "udpm://239.255.76.67:" + std::to_string(10000 + getpid() % 18000) + "?ttl=0");  // below the ephemeral ports
 
   fleet::transport::open_lcm(url);  // a bad URL fails here once, not in both processes
   fleet::transport::install_stop_handlers();

@@ -7,7 +7,9 @@ import time
 import urllib.parse
 
 LCM_GROUP = "239.255.76.67"
-PORT_RANGE = (20000, 55000)  # room above for a run's lanes (fleet-sim --lanes, up to 4096)
+# Below Linux's ephemeral range (32768-60999): an LCM port there can collide with a send socket's
+# ephemeral port (bind: Address already in use). Room above for a run's lanes (up to 4096 + 2).
+PORT_RANGE = (10000, 28000)
 
 
 def fresh_lcm_url(rng=None):

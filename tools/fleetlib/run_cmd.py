@@ -30,6 +30,7 @@ from .summary import format_summary, load_summary
 
 LOGGER_READY_TIMEOUT_S = 10.0
 AGENT_EXIT_GRACE_S = 5.0  # agents leave by themselves on the world's STOP
+LOGGER_NICENESS = 10
 LOGGER_EXIT_GRACE_S = 10.0  # the logger leaves by itself once the run's end is logged
 STOP_GRACE_S = 5.0  # per SIGINT step of a teardown
 DEFAULT_MAX_TIME_S = 600.0  # when neither --max-time nor fleet-sim --check tells
@@ -206,6 +207,12 @@ class Run:
             ready.unlink()
         argv = [exe, "--lcm-url", url, "--lanes", str(self.lanes), "--ready-file", str(ready),
                 "--until-run-end", str(log_path)]
+        # The recorder yields the CPU to the world and the agents and catches up from its
+        # unbounded queue and kernel buffers (a lockstep tick waits for them, not for it): 10
+        # agents on 2 cores run ~30% faster. fleet-logcheck still proves nothing was lost.
+        nice = shutil.which("nice")
+        if nice:
+            argv = [nice, "-n", str(LOGGER_NICENESS)] + argv
         self.logger = self.sup.start("logger", argv, logs_dir / "logger.log")
         self.wait_logger_ready(url, ready)
 

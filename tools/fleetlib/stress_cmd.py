@@ -164,6 +164,7 @@ class Sweep:
         self.out_dir = out_dir
         self.scenario_file = scenario_file
         self.base_port = base_port
+        self.port_stride = max(args.agents) + 2
         self.sup = Supervisor()
         self.stop_signal = None
         self.abort = False
@@ -177,7 +178,8 @@ class Sweep:
             self.abort = True
 
     def lcm_url(self, index):
-        return (f"udpm://{lcm_util.LCM_GROUP}:{self.base_port + index}"
+        # Each run owns its port and the lanes above it (one per robot above 4 robots).
+        return (f"udpm://{lcm_util.LCM_GROUP}:{self.base_port + index * self.port_stride}"
                 "?ttl=0&recv_buf_size=8388608")
 
     def launcher_argv(self, spec, index, run_dir):
@@ -272,7 +274,8 @@ def stress_command(paths, argv):
           f"{min(args.jobs, len(plan))} at once, out {out_dir}", flush=True)
 
     low, high = lcm_util.PORT_RANGE
-    base_port = random.Random(os.getpid() ^ time.time_ns()).randrange(low, high - len(plan))
+    span = len(plan) * (max(args.agents) + 2)
+    base_port = random.Random(os.getpid() ^ time.time_ns()).randrange(low, max(low + 1, high - span))
     sweep = Sweep(paths, args, out_dir, scenario_file, base_port)
     sweep.run(plan)
     title = f"STRESS: {scenario_file.stem}, {args.seeds} SEED{'S' if args.seeds > 1 else ''}"

@@ -106,6 +106,13 @@ int do_main(int argc, char** argv) {
     }
     lcm_subscription_t* subscription =
         lcm_subscribe(lcm, flags.get_or("channel", ".*").c_str(), &on_message, &recorder);
+    if (subscription == nullptr) {  // e.g. the port is taken by a socket that did not allow sharing
+      std::fprintf(stderr, "fleet-logger: cannot subscribe on '%s'\n", lane.c_str());
+      lcm_destroy(lcm);
+      for (lcm_t* open : lcms) lcm_destroy(open);
+      lcm_eventlog_destroy(recorder.log);
+      return 1;
+    }
     lcm_subscription_set_queue_capacity(subscription, 0);  // 0: unbounded, never drop
     lcms.push_back(lcm);
     fds.push_back({lcm_get_fileno(lcm), POLLIN, 0});
