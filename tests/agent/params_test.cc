@@ -1,6 +1,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/agent/synthetic.h"
+
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -12,16 +14,8 @@ namespace fleet::agent {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::error_of;
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
 
 class AgentParamsTest : public ::testing::Test {
  protected:

@@ -2,6 +2,9 @@
 // world's default rays, and helpers to put a hit on one ray.
 #pragma once
 
+#include <stdexcept>
+#include <string>
+
 #include "agent/controller/observation.h"
 #include "agent/controller/sensor_layout.h"
 #include "tests/agent/planar_sim.h"
@@ -21,6 +24,17 @@ inline Observation& hit(Observation& o, int sensor, double range_m,
   o.rays[sensor].range_m = range_m;
   o.rays[sensor].hit = kind;
   return o;
+}
+
+// The message of the std::invalid_argument that f throws, or "no exception".
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no exception";
 }
 
 }  // namespace fleet::agent::testing

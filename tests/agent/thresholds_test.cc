@@ -15,6 +15,7 @@ namespace fleet::agent {
 namespace {
 
 using testing::clear_observation;
+using testing::error_of;
 using testing::default_rays;
 using ::testing::HasSubstr;
 using testing::hit;
@@ -70,15 +71,6 @@ TEST_F(AgentThresholdsTest, NothingHitIsNeverActiveEvenWithAShortRay) {
   EXPECT_EQ(active_mask(dut_, o.rays), 0u);
 }
 
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no exception";
-}
 
 TEST_F(AgentThresholdsTest, CheckRaysAcceptsTheWorldsDefaultRays) {
   EXPECT_NO_THROW(check_rays(params_, default_rays()));

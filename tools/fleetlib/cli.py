@@ -190,12 +190,20 @@ def make_run_parser():
     return parser
 
 
+def wants_help_only(argv, name, help_text):
+    """For commands without arguments: True (help printed) for -h/--help, False for none;
+    anything else is a usage error."""
+    if not argv:
+        return False
+    if argv[0] in ("-h", "--help"):
+        print(help_text)
+        return True
+    raise FleetError(f"{name} takes no arguments (got {' '.join(argv)})", EXIT_USAGE)
+
+
 def cmd_setup(paths, argv):
-    if argv:
-        if argv[0] in ("-h", "--help"):
-            print(SETUP_HELP)
-            return 0
-        raise FleetError(f"setup takes no arguments (got {' '.join(argv)})", EXIT_USAGE)
+    if wants_help_only(argv, "setup", SETUP_HELP):
+        return 0
     setup_cmd.run_setup(paths)
     return 0
 
@@ -214,11 +222,8 @@ def cmd_test(paths, argv):
 
 
 def cmd_demo(paths, argv):
-    if argv:
-        if argv[0] in ("-h", "--help"):
-            print(DEMO_HELP)
-            return 0
-        raise FleetError(f"demo takes no arguments (got {' '.join(argv)})", EXIT_USAGE)
+    if wants_help_only(argv, "demo", DEMO_HELP):
+        return 0
     setup_cmd.run_setup(paths)
     out = str(paths.root / DEMO_OUT)
     args = make_run_parser().parse_args([DEMO_SCENARIO, *DEMO_ARGS, "--out", out])
@@ -231,11 +236,8 @@ def cmd_run(paths, argv):
 
 
 def cmd_scenarios(paths, argv):
-    if argv:
-        if argv[0] in ("-h", "--help"):
-            print(SCENARIOS_HELP)
-            return 0
-        raise FleetError(f"scenarios takes no arguments (got {' '.join(argv)})", EXIT_USAGE)
+    if wants_help_only(argv, "scenarios", SCENARIOS_HELP):
+        return 0
     return scenarios_cmd.scenarios_command(paths)
 
 
