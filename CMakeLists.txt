@@ -20,6 +20,7 @@ add_subdirectory(lcmtypes)
 add_subdirectory(protocol)
 add_subdirectory(sim)
 add_subdirectory(agent)
+add_subdirectory(inproc)
 add_subdirectory(bench)
 add_subdirectory(tools)
 

@@ -12,7 +12,7 @@
 #include <fleet/robot_sensors_t.hpp>
 #include <fleet/run_control_t.hpp>
 
-#include "agent/controller/controller.h"
+#include "agent/robot_agent.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
@@ -24,43 +24,11 @@ namespace fleet::agent {
 namespace {
 
 constexpr int64_t kHelloIntervalUs = 200000;
-constexpr const char* kDefaultController = "fleet";
 
 std::string host_name() {
   char name[256] = {};
   if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
   return name;
-}
-
-void to_observation(const fleet::robot_sensors_t& msg, Observation& obs) {
-  obs.x_m = msg.x_m;
-  obs.y_m = msg.y_m;
-  obs.yaw_rad = msg.yaw_rad;
-  obs.forward_speed_mps = msg.vx_mps;
-  obs.lateral_speed_mps = msg.vy_mps;
-  obs.yaw_rate_radps = msg.yaw_rate_radps;
-  obs.goal_x_m = msg.goal_x_m;
-  obs.goal_y_m = msg.goal_y_m;
-  obs.rays.resize(msg.rays.size());
-  for (size_t i = 0; i < msg.rays.size(); ++i) {
-    const fleet::ray_reading_t& r = msg.rays[i];
-    obs.rays[i] = {r.angle_rad, r.max_range_m, r.range_m, protocol::hit_kind_from_wire(r.hit_kind).value_or(HitKind::kStatic)};
-  }
-  obs.neighbours.resize(msg.neighbours.size());
-  for (size_t i = 0; i < msg.neighbours.size(); ++i) {
-    const fleet::neighbour_t& n = msg.neighbours[i];
-    obs.neighbours[i] = {n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m};
-  }
-}
-
-// The world's robot body and control period, as the controller's parameters.
-void apply_physics(const fleet::robot_physics_t& physics, ControllerParams& params) {
-  params.mass_kg = physics.mass_kg;
-  params.yaw_inertia_kgm2 = physics.yaw_inertia_kgm2;
-  params.lever_arm_m = physics.lever_arm_m;
-  params.robot_half_extent_m = physics.half_extent_m;
-  params.robot_radius_m = physics.radius_m;
-  params.control_dt_s = physics.control_dt_s;
 }
 
 class AgentProcess {
@@ -69,7 +37,8 @@ class AgentProcess {
       : options_(options),
         run_id_(options.run_id),
         host_(host_name()),
-        pid_(getpid()) {
+        pid_(getpid()),
+        robot_(options.robot_id, options.controller, options.params, options.make) {
     control_ = &lcm_.at(options.lcm_url);
     robot_lane_ = control_;  // until WELCOME names the robot's lane
     control_->subscribe(protocol::kControlChannel, &AgentProcess::on_control, this);
@@ -105,9 +74,9 @@ class AgentProcess {
     fleet::hello_t hello;
     hello.utime = common::epoch_us();
     hello.run_id = run_id_;
-    hello.tick = last_tick_;
+    hello.tick = robot_.last_tick();
     hello.robot_id = options_.robot_id;
-    hello.controller = options_.controller.value_or(controller_ ? controller_->name() : kDefaultController);
+    hello.controller = robot_.controller_name();
     hello.pid = pid_;
     hello.host = host_;
     control_->publish(protocol::kHelloChannel, &hello);
@@ -127,7 +96,7 @@ class AgentProcess {
       exit_code_ = kAgentExitRefused;
     } else if (msg.kind == fleet::run_control_t::STOP) {
       std::printf("fleet-agent %d: run ended (%s), %lld ticks answered, peak RSS %.1f MB\n", options_.robot_id,
-                  msg.reason.c_str(), static_cast<long long>(answered_), common::peak_rss_mb());
+                  msg.reason.c_str(), static_cast<long long>(robot_.answered()), common::peak_rss_mb());
       exit_code_ = kAgentExitDone;
     }
   }
@@ -140,22 +109,17 @@ class AgentProcess {
   }
 
   void welcome(const fleet::run_control_t& msg) {
-    ControllerParams params;
-    const std::string name = options_.controller.value_or(msg.controller.empty() ? kDefaultController : msg.controller);
     try {
-      apply_physics(msg.physics, params);
-      for (size_t i = 0; i < msg.param_names.size(); ++i) set_param(params, msg.param_names[i], msg.param_values[i]);
-      for (const auto& [key, value] : options_.params) set_param(params, key, value);
-      controller_ = options_.make(name, params);
+      robot_.welcome(msg);
     } catch (const std::invalid_argument& error) {
       std::fprintf(stderr, "fleet-agent %d: %s\n", options_.robot_id, error.what());
       exit_code_ = kAgentExitBadInput;
       return;
     }
-    params_ = params;
     join_lane(msg.lane_url);
     welcomed_ = true;
-    std::printf("fleet-agent %d: joined run %s with controller %s\n", options_.robot_id, run_id_.c_str(), name.c_str());
+    std::printf("fleet-agent %d: joined run %s with controller %s\n", options_.robot_id, run_id_.c_str(),
+                robot_.controller_name().c_str());
     std::fflush(stdout);
   }
 
@@ -165,38 +129,15 @@ class AgentProcess {
     if (msg.run_id != run_id_ || msg.robot_id != options_.robot_id) return;
     last_heard_us_ = common::monotonic_us();
     if (!welcomed_) return;  // the hello loop is still running; the world re-sends
-    if (msg.tick < last_tick_) return;  // stale
-    if (msg.tick == last_tick_) {      // a re-sent tick: same answer
-      robot_lane_->publish(protocol::command_channel(options_.robot_id), &last_command_);
-      return;
-    }
-    Observation& obs = observation_;  // reused: no allocation per tick
-    to_observation(msg, obs);
-    Command command;
+    const fleet::robot_command_t* command = nullptr;
     try {
-      if (!rays_checked_) {
-        check_rays(params_, obs.rays);
-        rays_checked_ = true;
-      }
-      command = controller_->step(obs);
+      command = robot_.answer(msg);
     } catch (const std::invalid_argument& error) {
       std::fprintf(stderr, "fleet-agent %d: %s\n", options_.robot_id, error.what());
       exit_code_ = kAgentExitBadInput;
       return;
     }
-    fleet::robot_command_t& out = last_command_;
-    out.utime = msg.utime;
-    out.run_id = run_id_;
-    out.tick = msg.tick;
-    out.robot_id = options_.robot_id;
-    out.forward_force_n = command.forward_force_n;
-    out.turn_force_n = command.turn_force_n;
-    out.linear_damping = command.linear_damping;
-    out.behavior = protocol::to_wire(command.behavior);
-    out.active_rays_mask = static_cast<int32_t>(command.active_rays_mask);
-    last_tick_ = msg.tick;
-    ++answered_;
-    robot_lane_->publish(protocol::command_channel(options_.robot_id), &out);
+    if (command != nullptr) robot_lane_->publish(protocol::command_channel(options_.robot_id), command);
   }
 
   AgentOptions options_;
@@ -206,14 +147,8 @@ class AgentProcess {
   protocol::LcmGroup lcm_;
   lcm::LCM* control_{};     // hello and control
   lcm::LCM* robot_lane_{};  // this robot's sensors and commands
-  std::unique_ptr<Controller> controller_;
-  ControllerParams params_;
-  fleet::robot_command_t last_command_;
-  Observation observation_;
+  RobotAgent robot_;
   bool welcomed_{false};
-  bool rays_checked_{false};
-  int64_t last_tick_{-1};
-  int64_t answered_{0};
   int64_t last_heard_us_{0};
   int64_t next_hello_us_{0};
   std::optional<int> exit_code_;

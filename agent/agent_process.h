@@ -12,13 +12,9 @@
 #include <optional>
 #include <string>
 
-#include "agent/controller/controller.h"
+#include "agent/robot_agent.h"
 
 namespace fleet::agent {
-
-// Makes the controller once the world has welcomed the agent; throws
-// std::invalid_argument for a bad name or parameters.
-using ControllerFactory = std::function<std::unique_ptr<Controller>(const std::string& name, const ControllerParams&)>;
 
 struct AgentOptions {
   int robot_id{};

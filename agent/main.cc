@@ -36,24 +36,6 @@ Controller parameters (NAME  default  unit  meaning):
   return out.str();
 }
 
-// NAME=VALUE of --param; throws std::invalid_argument with what is wrong.
-std::pair<std::string, double> parse_param(const std::string& text) {
-  const size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expects NAME=VALUE, got '" + text + "'");
-  const std::string value = text.substr(eq + 1);
-  size_t used = 0;
-  double number = 0.0;
-  try {
-    number = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value.size()) {
-    throw std::invalid_argument(text.substr(0, eq) + ": expected a number, got '" + value + "'");
-  }
-  return {text.substr(0, eq), number};
-}
-
 std::string controller_list() {
   std::string names;
   for (const std::string& name : fleet::agent::controller_names()) names += (names.empty() ? "" : ", ") + name;
@@ -77,24 +59,14 @@ int do_main(int argc, char** argv) {
       ->type_name("NAME");
   app.add_option("--param", params,
                  "set a controller parameter (repeatable; applied after the scenario's per-robot parameters)")
-      ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)
-      ->check(CLI::Validator(
-          [](std::string& text) {
-            try {
-              parse_param(text);
-            } catch (const std::invalid_argument& error) {
-              return std::string(error.what());
-            }
-            return std::string();
-          },
-          "", "NAME=VALUE"));
+      ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)->check(fleet::common::name_value());
   app.add_option("--silence-timeout", options.silence_timeout_s, "exit when the world is silent this long [s]")
       ->type_name("SEC");
   app.add_option("--wait-timeout", options.wait_timeout_s, "exit when no world appears this long [s]")
       ->type_name("SEC");
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
   for (const std::string& text : params) {
-    const auto [key, value] = parse_param(text);
+    const auto [key, value] = fleet::common::parse_name_value(text);
     options.params.insert_or_assign(key, value);
   }
 

@@ -41,6 +41,36 @@ CLI::Validator within(double min, double max) {
       "", "");
 }
 
+std::pair<std::string, double> parse_name_value(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("expects NAME=VALUE, got '" + text + "'");
+  const std::string value = text.substr(eq + 1);
+  size_t used = 0;
+  double number = 0.0;
+  try {
+    number = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size()) {
+    throw std::invalid_argument(text.substr(0, eq) + ": expected a number, got '" + value + "'");
+  }
+  return {text.substr(0, eq), number};
+}
+
+CLI::Validator name_value() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          parse_name_value(text);
+        } catch (const std::invalid_argument& error) {
+          return std::string(error.what());
+        }
+        return std::string();
+      },
+      "", "NAME=VALUE");
+}
+
 CLI::Validator above(double min) { return number_check(min, false); }
 
 std::string flag_error_message(const CLI::ParseError& error) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,11 @@ void use_fleet_conventions(CLI::App& app);
 CLI::Validator at_least(double min);  // value >= min
 CLI::Validator above(double min);     // value > min
 CLI::Validator within(double min, double max);  // min <= value <= max
+
+// NAME=VALUE of a --param flag; throws std::invalid_argument saying what is wrong.
+std::pair<std::string, double> parse_name_value(const std::string& text);
+// The check of a --param value, with parse_name_value's message.
+CLI::Validator name_value();
 
 // Parses `args` (without the program name). Returns std::nullopt to go on, or
 // the exit code to return now: 0 after --help (printed on stdout), 2 after a

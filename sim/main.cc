@@ -11,6 +11,7 @@
 #include "common/cli.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
+#include "inproc/inproc_run.h"
 #include "protocol/lcm_connection.h"
 #include "sim/runner/world_process.h"
 #include "sim/scenario/moving_overrides.h"
@@ -42,6 +43,9 @@ struct Flags {
   std::optional<double> obstacle_speed_mps;
   std::optional<std::string> moving_kind;
   int64_t ticks{600};
+  bool inproc{false};
+  std::optional<std::string> agent_controller;
+  std::vector<std::string> params;
   fleet::sim::ProcessOptions process;
 };
 
@@ -100,6 +104,14 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "(a pedestrian)")
       ->type_name("K")->check(CLI::IsMember({"blind", "static_aware", "social_force"}));
   app.add_option("--ticks", f.ticks, "--bench: ticks to step")->type_name("T")->check(fleet::common::above(0));
+  app.add_flag("--inproc", f.inproc,
+               "run every robot's agent inside this process (same controllers and commands as fleet-agent; "
+               "no agent processes)");
+  app.add_option("--agent-controller", f.agent_controller,
+                 "--inproc: every robot's controller, as fleet-agent --controller (default: the scenario's)")
+      ->type_name("NAME");
+  app.add_option("--param", f.params, "--inproc: a controller parameter, as fleet-agent --param (repeatable)")
+      ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)->check(fleet::common::name_value());
 }
 
 int list_scenarios(const std::string& dir) {
@@ -182,6 +194,18 @@ int do_main(int argc, char** argv) {
   fleet::sim::ProcessOptions options = flags.process;
   options.lockstep = flags.mode == "lockstep";
   fleet::common::install_stop_handlers();
+  if (flags.inproc) {
+    fleet::inproc::InprocAgents agents;
+    agents.controller = flags.agent_controller;
+    for (const std::string& text : flags.params) {
+      const auto [name, value] = fleet::common::parse_name_value(text);
+      agents.params.insert_or_assign(name, value);
+    }
+    return fleet::inproc::run_inproc(scenario, options, agents);
+  }
+  if (flags.agent_controller || !flags.params.empty()) {
+    throw fleet::common::FlagError("--agent-controller and --param need --inproc (agent processes take them otherwise)");
+  }
   return fleet::sim::run_world_process(scenario, options);
 }
 
@@ -191,6 +215,9 @@ int main(int argc, char** argv) {
   try {
     return do_main(argc, argv);
   } catch (const fleet::common::FlagError& error) {
+    std::fprintf(stderr, "fleet-sim: %s\n", error.what());
+    return fleet::sim::kExitBadInput;
+  } catch (const std::invalid_argument& error) {  // --inproc: a bad controller, parameter or ray layout
     std::fprintf(stderr, "fleet-sim: %s\n", error.what());
     return fleet::sim::kExitBadInput;
   } catch (const fleet::sim::ScenarioError& error) {

@@ -1,4 +1,5 @@
-// The fleet-sim process: wires the World to LCM and the wall clock.
+// The fleet-sim process: the run coordinator (run_coordinator.h) wired to a
+// bus, the wall clock, stdout/stderr and summary.json.
 //
 //   FLEET_HELLO ──> agents table ──> FLEET_CONTROL (ANNOUNCE / WELCOME / REFUSE / START / STOP)
 //   World ──> rays + noise ──> FLEET_SENSORS_<id> ──> agents ──> FLEET_COMMAND_<id>
@@ -6,37 +7,24 @@
 //   World.step ──> metrics, contacts ──> FLEET_EVENTS, FLEET_WORLD ──> summary.json
 #pragma once
 
-#include <cstdint>
-#include <optional>
 #include <string>
 
+#include "sim/runner/run_bus.h"
+#include "sim/runner/run_coordinator.h"
 #include "sim/scenario/scenario.h"
 
 namespace fleet::sim {
 
-struct ProcessOptions {
-  std::string lcm_url;
-  int lanes{0};                // robot lanes on ports after lcm_url's (protocol/lanes.h)
-  std::string run_id;          // empty: a random one
-  std::string controller{"fleet"};
-  bool lockstep{true};
-  std::string summary_path;    // empty: no summary file
-  double hello_timeout_s{30.0};  // waiting for every agent's first hello
-  double retry_ms{20.0};         // lockstep: re-send a tick's sensors to a late agent
-  double deadline_ms{250.0};     // lockstep: then the robot brakes for this tick
-  double lost_timeout_s{2.0};    // an agent silent this long is lost
-  double rejoin_timeout_s{10.0}; // every agent lost: wait this long for one to come back
-  double command_timeout_s{0.25};  // realtime: an older command brakes the robot
-  double status_interval_s{0.5};   // status lines on stdout
-};
+// A fresh random run id (12 hex digits).
+std::string random_run_id();
 
-// Exit codes of fleet-sim.
-inline constexpr int kExitCompleted = 0;  // all_reached or timeout
-inline constexpr int kExitAborted = 1;
-inline constexpr int kExitBadInput = 2;
+// Runs the whole life of a run over `bus`, with the wall clock and the stop
+// flag, prints to stdout/stderr and writes the summary; returns the exit code.
+// `options.run_id` must be set.
+int run_with_bus(const Scenario& scenario, const ProcessOptions& options, RunBus& bus);
 
-// Runs the whole life of a run; returns the exit code. Throws std::runtime_error
-// for setup failures (LCM cannot open).
+// The same over LCM (lcm_run_bus.h). Throws std::runtime_error for setup
+// failures (LCM cannot open).
 int run_world_process(const Scenario& scenario, const ProcessOptions& options);
 
 }  // namespace fleet::sim

@@ -1,0 +1,67 @@
+#include "inproc/inproc_bus.h"
+
+#include <stdexcept>
+
+namespace fleet::inproc {
+
+InprocBus::InprocBus(sim::RunBus& outside, int robot_count, const InprocAgents& agents)
+    : outside_(outside), options_(agents), said_hello_(static_cast<size_t>(robot_count), false) {
+  robots_.reserve(static_cast<size_t>(robot_count));
+  for (int id = 0; id < robot_count; ++id) robots_.emplace_back(id, agents.controller, agents.params);
+}
+
+void InprocBus::publish_sensors(const fleet::robot_sensors_t& msg) {
+  if (msg.robot_id < 0 || msg.robot_id >= static_cast<int>(robots_.size())) return;
+  agent::RobotAgent& robot = robots_[static_cast<size_t>(msg.robot_id)];
+  try {
+    if (const fleet::robot_command_t* command = robot.answer(msg)) commands_.push_back(*command);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument("robot " + std::to_string(msg.robot_id) + ": " + error.what());
+  }
+}
+
+void InprocBus::publish_control(const fleet::run_control_t& msg) {
+  outside_.publish_control(msg);
+  if (msg.kind == fleet::run_control_t::ANNOUNCE) {
+    // Each agent says hello once, as an agent process does until welcomed.
+    for (size_t id = 0; id < robots_.size(); ++id) {
+      if (said_hello_[id]) continue;
+      said_hello_[id] = true;
+      fleet::hello_t hello;
+      hello.utime = msg.utime;
+      hello.run_id = msg.run_id;
+      hello.tick = -1;
+      hello.robot_id = static_cast<int32_t>(id);
+      hello.controller = robots_[id].controller_name();
+      hello.pid = options_.pid;
+      hello.host = options_.host;
+      hellos_.push_back(hello);
+    }
+  } else if (msg.kind == fleet::run_control_t::WELCOME && msg.robot_id >= 0 &&
+             msg.robot_id < static_cast<int>(robots_.size())) {
+    try {
+      robots_[static_cast<size_t>(msg.robot_id)].welcome(msg);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("robot " + std::to_string(msg.robot_id) + ": " + error.what());
+    }
+  }
+}
+
+void InprocBus::wait(int timeout_ms, sim::RunInbox& inbox) {
+  if (hellos_.empty() && commands_.empty()) {
+    outside_.wait(timeout_ms, inbox);  // nothing of ours: whatever the outside brings, or the time
+    return;
+  }
+  while (!hellos_.empty()) {
+    const fleet::hello_t hello = hellos_.front();
+    hellos_.pop_front();
+    inbox.on_hello(hello);  // may WELCOME at once (publish_control above)
+  }
+  while (!commands_.empty()) {
+    const fleet::robot_command_t command = commands_.front();
+    commands_.pop_front();
+    inbox.on_command(command, command.robot_id);
+  }
+}
+
+}  // namespace fleet::inproc

@@ -1,0 +1,74 @@
+#include "sim/runner/lcm_run_bus.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "protocol/lcm_connection.h"
+
+namespace fleet::sim {
+
+int command_channel_robot_id(const std::string& channel) {
+  const std::string prefix = "FLEET_COMMAND_";
+  if (channel.compare(0, prefix.size(), prefix) != 0) return -1;
+  try {
+    return std::stoi(channel.substr(prefix.size()));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& layout, int robot_count) {
+  control_ = &lcm_.at(layout.control_url(base_url));
+  world_lane_ = &lcm_.at(layout.world_url(base_url));
+  control_->subscribe(protocol::kHelloChannel, &LcmRunBus::on_hello, this);
+  std::vector<std::string> lane_urls;
+  for (int id = 0; id < robot_count; ++id) {
+    const std::string url = layout.robot_url(base_url, id);
+    const bool new_lane = std::find(lane_urls.begin(), lane_urls.end(), url) == lane_urls.end();
+    robot_lane_.push_back(&lcm_.at(url));
+    if (new_lane) {
+      lane_urls.push_back(url);
+      robot_lane_.back()->subscribe("FLEET_COMMAND_[0-9]+", &LcmRunBus::on_command, this);
+    }
+  }
+}
+
+void LcmRunBus::publish_sensors(const fleet::robot_sensors_t& msg) {
+  robot_lane_.at(static_cast<size_t>(msg.robot_id))->publish(protocol::sensors_channel(msg.robot_id), &msg);
+}
+
+void LcmRunBus::publish_world(const fleet::world_state_t& msg) { world_lane_->publish(protocol::kWorldChannel, &msg); }
+
+void LcmRunBus::publish_event(const fleet::fleet_event_t& msg) { control_->publish(protocol::kEventsChannel, &msg); }
+
+void LcmRunBus::publish_control(const fleet::run_control_t& msg) {
+  control_->publish(protocol::kControlChannel, &msg);
+}
+
+void LcmRunBus::wait(int timeout_ms, RunInbox& inbox) {
+  inbox_ = &inbox;
+  lcm_.handle_timeout(timeout_ms);
+  inbox_ = nullptr;
+}
+
+void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  if (inbox_ == nullptr) return;
+  fleet::hello_t hello;
+  if (hello.decode(buffer->data, 0, buffer->data_size) < 0) {
+    inbox_->on_undecodable();
+    return;
+  }
+  inbox_->on_hello(hello);
+}
+
+void LcmRunBus::on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+  if (inbox_ == nullptr) return;
+  fleet::robot_command_t command;
+  if (command.decode(buffer->data, 0, buffer->data_size) < 0) {
+    inbox_->on_undecodable();
+    return;
+  }
+  inbox_->on_command(command, command_channel_robot_id(channel));
+}
+
+}  // namespace fleet::sim
