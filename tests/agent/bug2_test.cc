@@ -6,7 +6,7 @@
 
 #include "agent/controller/bug2_controller.h"
 #include "agent/controller/control_math.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 #include "tests/agent/synthetic.h"
 
 namespace fleet::agent {
@@ -14,7 +14,7 @@ namespace {
 
 using testing::clear_observation;
 using testing::hit;
-using testing::PlanarSim;
+using testing::WorldHarness;
 using testing::SimBox;
 
 // One-tick memory: each constructed observation stands alone.
@@ -145,7 +145,7 @@ class AgentBug2NavigationTest : public ::testing::Test {
     return done;
   }
   ControllerParams params_;
-  PlanarSim dut_;
+  WorldHarness dut_;
 };
 
 TEST_F(AgentBug2NavigationTest, GoesAroundABox) {

@@ -6,13 +6,13 @@
 
 #include "agent/controller/control_math.h"
 #include "agent/controller/dwa_controller.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 #include "tests/agent/synthetic.h"
 
 namespace fleet::agent {
 namespace {
 
-using testing::PlanarSim;
+using testing::WorldHarness;
 using testing::SimBox;
 
 // A wall across the path, x_m ahead of the centre, 10 m wide.
@@ -113,7 +113,7 @@ class AgentDwaNavigationTest : public ::testing::Test {
     return done;
   }
   ControllerParams params_;
-  PlanarSim dut_;
+  WorldHarness dut_;
 };
 
 TEST_F(AgentDwaNavigationTest, ReachesAGoalBehindItWithNoObstacles) {

@@ -9,7 +9,7 @@
 #include "agent/controller/fleet_controller.h"
 #include "agent/controller/hull_guard.h"
 #include "agent/controller/range_rate.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 #include "tests/agent/synthetic.h"
 
 namespace fleet::agent {
@@ -182,7 +182,7 @@ class AgentMovingNavigationTest : public ::testing::TestWithParam<bool> {};
 TEST_P(AgentMovingNavigationTest, CrossesALaneOfTraffic) {
   ControllerParams params = testing::reactive_fleet_params();
   params.moving_avoid = GetParam();
-  testing::PlanarSim sim;
+  testing::WorldHarness sim;
   testing::SimMovingBox lane;
   lane.box = testing::SimBox{{10.0, -5.0}, {0.6, 0.6}, 0.0};
   lane.from_m = {10.0, -9.0};

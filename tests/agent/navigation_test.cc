@@ -8,12 +8,12 @@
 
 #include "agent/controller/control_math.h"
 #include "agent/controller/fleet_controller.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 
 namespace fleet::agent {
 namespace {
 
-using testing::PlanarSim;
+using testing::WorldHarness;
 using testing::SimBox;
 using testing::SimRobot;
 
@@ -25,7 +25,7 @@ class AgentNavigationTest : public ::testing::TestWithParam<std::string> {
   SimRobot& robot(size_t i) { return dut_.robots()[i]; }
 
   ControllerParams params_;
-  PlanarSim dut_;
+  WorldHarness dut_;
 };
 
 TEST_P(AgentNavigationTest, ReachesAGoalBehindItWithNoObstacles) {
@@ -62,7 +62,7 @@ class AgentFleetNavigationTest : public ::testing::Test {
   }
 
   ControllerParams params_;
-  PlanarSim dut_;
+  WorldHarness dut_;
 };
 
 TEST_F(AgentFleetNavigationTest, HeadOnSwapOfTwoRobots) {
@@ -87,7 +87,7 @@ TEST_F(AgentFleetNavigationTest, FourWayCrossing) {
 
 // The appendix' U: 6 m cubes at goal - (0, 10) and goal - (+-6, 15), the cup
 // open towards the start.
-void add_u_shape(PlanarSim& sim, Eigen::Vector2d goal) {
+void add_u_shape(WorldHarness& sim, Eigen::Vector2d goal) {
   sim.add_box(SimBox{goal - Eigen::Vector2d(0.0, 10.0), {3.0, 3.0}, 0.0});
   sim.add_box(SimBox{goal - Eigen::Vector2d(-6.0, 15.0), {3.0, 3.0}, 0.0});
   sim.add_box(SimBox{goal - Eigen::Vector2d(6.0, 15.0), {3.0, 3.0}, 0.0});

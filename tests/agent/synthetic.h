@@ -8,7 +8,7 @@
 #include "agent/controller/controller_params.h"
 #include "agent/controller/observation.h"
 #include "protocol/sensor_layout.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 
 namespace fleet::agent::testing {
 

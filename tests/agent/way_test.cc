@@ -9,7 +9,7 @@
 #include "agent/controller/fleet_controller.h"
 #include "agent/controller/grid_path.h"
 #include "agent/controller/obstacle_map.h"
-#include "tests/agent/planar_sim.h"
+#include "tests/agent/world_harness.h"
 #include "tests/agent/synthetic.h"
 
 namespace fleet::agent {
@@ -178,7 +178,7 @@ class AgentWayNavigationTest : public ::testing::Test {
     return sim_.add_robot(start, yaw, goal, make_controller("fleet", params_));
   }
   ControllerParams params_;
-  testing::PlanarSim sim_;
+  testing::WorldHarness sim_;
 };
 
 TEST_F(AgentWayNavigationTest, LeavesADeepUTrapOnItsWayWithoutWallFollowing) {
