@@ -9,7 +9,7 @@
 
 #include "agent/controller/controller.h"
 #include "sim/world/protocol_kinds.h"
-#include "sim/world/robot_metrics.h"
+#include "sim/runner/closed_loop.h"
 #include "sim/world/world.h"
 
 namespace fleet::bench {
@@ -25,24 +25,19 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks) {
-  World world(scenario);
-  const int n = world.robot_count();
+  ClosedLoop loop(scenario);  // the loop fleet-sim steps: sensing, noise, physics, metrics
+  const int n = loop.robot_count();
   agent::ControllerParams params;
-  params.control_dt_s = world.dt_s();
+  params.control_dt_s = 1.0 / scenario.stepping.control_rate_hz;
   std::vector<std::unique_ptr<agent::Controller>> controllers;
-  std::vector<RobotMetrics> metrics;
-  for (int i = 0; i < n; ++i) {
-    controllers.push_back(agent::make_controller(controller, params));
-    metrics.emplace_back(scenario.robots[static_cast<size_t>(i)].start_m, scenario.robots[static_cast<size_t>(i)].goal_m,
-                         StuckRule{});
-  }
-  std::vector<RayHit> hits;
+  for (int i = 0; i < n; ++i) controllers.push_back(agent::make_controller(controller, params));
   agent::Observation obs;
   const auto start = std::chrono::steady_clock::now();
   for (int64_t t = 0; t < ticks; ++t) {
     for (int i = 0; i < n; ++i) {
-      const RobotPose pose = world.robot_pose(i);
-      world.cast_rays(i, hits);
+      loop.sense(i, t);
+      const RobotPose pose = loop.world().robot_pose(i);
+      const std::vector<RayHit>& hits = loop.rays(i);
       const double c = std::cos(pose.yaw_rad);
       const double s = std::sin(pose.yaw_rad);
       obs.x_m = pose.position_m.x();
@@ -59,18 +54,11 @@ BenchResult bench_world_alone(const Scenario& scenario, const std::string& contr
                        hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
       }
       const agent::Command cmd = controllers[static_cast<size_t>(i)]->step(obs);
-      world.set_robot_input(i, {cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping});
+      loop.set_input(i, {cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping});
     }
-    world.step();
-    for (const Collision& col : world.collisions()) {
-      metrics[static_cast<size_t>(col.robot_id)].on_collision(col.other.kind, col.at_fault);
-    }
-    for (int i = 0; i < n; ++i) {
-      metrics[static_cast<size_t>(i)].on_moved(world.robot_pose(i).position_m, world.sim_time_s());
-      metrics[static_cast<size_t>(i)].on_clearance(world.clearance_m(i));
-    }
+    loop.advance();
   }
-  return {n, ticks, seconds_since(start)};
+  return {n, ticks * loop.substeps(), seconds_since(start)};
 }
 
 namespace {

@@ -234,6 +234,23 @@ class RunSplit(LauncherTestCase):
         self.assertRegex(stdout, r"fleet-agent --id 1 --lcm-url \S+ --run-id [0-9a-f]{12}")
         self.assert_nothing_left(url)
 
+    def test_inproc_hands_the_agents_flags_to_the_world_and_starts_no_agent(self):
+        result = self.fleet(*self.run_args("--agents", "2", "--inproc", "--controller", "orca",
+                                           "--param", "k=20"))
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        sim = self.recorded("sim")
+        self.assertIn("--inproc", sim)
+        self.assertEqual(sim[sim.index("--agent-controller") + 1], "orca")
+        self.assertEqual(sim[sim.index("--param") + 1], "k=20")
+        self.assertEqual([p.name for p in self.rec.glob("agent-*")], [])
+        self.assert_nothing_left(self.sim_url())
+
+    def test_inproc_with_external_agents_is_a_usage_error(self):
+        result = self.fleet(*self.run_args("--inproc", "--external", "0"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--inproc runs every agent inside the world", result.stderr)
+        self.assertIsNone(self.recorded("sim"))
+
 
 if __name__ == "__main__":
     unittest.main()

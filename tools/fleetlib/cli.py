@@ -188,6 +188,9 @@ def make_run_parser():
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                         help="controller parameter for every agent (fleet-agent --help lists "
                              "them); repeatable")
+    parser.add_argument("--inproc", action="store_true",
+                        help="run every robot's controller inside the world process (no agent "
+                             "processes; the same commands, frame for frame, faster sweeps)")
     parser.add_argument("--run-id", type=_run_id, metavar="HEX",
                         help="run id (default: 12 random hex characters)")
     parser.add_argument("--timeout", type=_positive_float, metavar="SEC",

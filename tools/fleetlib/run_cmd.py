@@ -244,6 +244,12 @@ class Run:
         argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
         if args.controller:
             argv += ["--controller", args.controller]
+        if getattr(args, "inproc", False):  # the agents' own flags, for the agents inside
+            argv += ["--inproc"]
+            if args.controller:
+                argv += ["--agent-controller", args.controller]
+            for param in args.param:
+                argv += ["--param", param]
         argv += ["--summary", str(summary_path)]
         stdbuf = shutil.which("stdbuf")  # line-buffered status lines even through a pipe
         return ([stdbuf, "-oL"] if stdbuf else []) + argv
@@ -507,6 +513,9 @@ def run_command(paths, args):
     else:
         robots = args.agents
     external = sorted(set(args.external))
+    if getattr(args, "inproc", False) and (external or args.agents_only or args.world_only):
+        raise FleetError("--inproc runs every agent inside the world: it cannot be combined with "
+                         "--external, --agents-only or --world-only", EXIT_USAGE)
     bad = [i for i in external if not 0 <= i < robots]
     if bad:
         raise FleetError(f"--external {bad[0]}: robot ids are 0..{robots - 1}", EXIT_USAGE)
@@ -523,7 +532,8 @@ def run_command(paths, args):
     run.lanes = lanes_for(getattr(args, "lanes", "auto"), robots)
     max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
     run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
-    agent_ids = [] if args.world_only else [i for i in range(robots) if i not in external]
+    in_world = args.world_only or getattr(args, "inproc", False)
+    agent_ids = [] if in_world else [i for i in range(robots) if i not in external]
     what = "agents only" if args.agents_only else ("world only" if args.world_only else "")
     say(f"{scenario_name}: {robots} robot(s){' (' + what + ')' if what else ''}, out {out_dir}")
     if args.agents_only:
