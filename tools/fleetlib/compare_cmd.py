@@ -68,6 +68,9 @@ def make_parser():
     parser.add_argument("--fail-drop", default=str(DEFAULT_FAIL_DROP_PCT), metavar="PCT",
                         help="with --baseline: exit 1 when a family's success rate fell by more "
                              f"than PCT points (default {DEFAULT_FAIL_DROP_PCT:g})")
+    parser.add_argument("--inproc", action="store_true",
+                        help="run each run's controllers inside its world process (tools/fleet run "
+                             "--inproc: the same frames, no agent processes, a faster sweep)")
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                         help="controller parameter for every agent; repeatable")
     return parser
@@ -220,6 +223,8 @@ class Benchmark:
         argv += scene_overrides(entry)
         for param in self.args.param:
             argv += ["--param", param]
+        if self.args.inproc:
+            argv += ["--inproc"]
         return argv
 
     def failed(self):

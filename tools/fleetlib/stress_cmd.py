@@ -67,6 +67,9 @@ def make_parser():
                         help="stepping of every run (default: the world's, lockstep)")
     parser.add_argument("--controller", metavar="NAME",
                         help="controller of every agent: fleet (default), thesis, orca, bug2 or dwa")
+    parser.add_argument("--inproc", action="store_true",
+                        help="run each run's controllers inside its world process (tools/fleet run "
+                             "--inproc: the same frames, no agent processes, a faster sweep)")
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                         help="controller parameter for every agent; repeatable")
     return parser
@@ -213,6 +216,8 @@ class Sweep:
             argv += ["--controller", args.controller]
         for param in args.param:
             argv += ["--param", param]
+        if args.inproc:
+            argv += ["--inproc"]
         return argv
 
     def failed(self):
