@@ -1,5 +1,5 @@
 // Bug2: the m-line, hit and leave points and the unreachable verdict from
-// constructed observations, and closed-loop runs in planar_sim.
+// constructed observations, and closed-loop runs on the real world (world_harness.h).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // The dynamic window approach: the window from the force limits, the
-// admissible arcs, the choice, and closed-loop runs in planar_sim.
+// admissible arcs, the choice, and closed-loop runs on the real world (world_harness.h).
 #include <gtest/gtest.h>
 
 #include <cstdio>

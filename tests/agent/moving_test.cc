@@ -1,5 +1,5 @@
 // The fleet controller's moving-obstacle layer and hull guard: the range-rate
-// tracker, the decisions from synthetic readings, closed loop in planar_sim.
+// tracker, the decisions from synthetic readings, closed loop on the real world (world_harness.h).
 #include <gtest/gtest.h>
 
 #include <cmath>

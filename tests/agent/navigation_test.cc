@@ -1,5 +1,5 @@
-// Closed-loop runs in the tiny planar integrator of planar_sim.h (the world
-// brief's physics): goals reached, collisions counted.
+// Closed-loop runs on the real world (world_harness.h): goals reached,
+// collisions counted.
 #include <gtest/gtest.h>
 
 #include <cmath>
