@@ -58,6 +58,12 @@ std::pair<std::string, double> parse_name_value(const std::string& text) {
   return {text.substr(0, eq), number};
 }
 
+std::string exact_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", value);
+  return text;
+}
+
 CLI::Validator name_value() {
   return CLI::Validator(
       [](std::string& text) {

@@ -37,6 +37,9 @@ std::pair<std::string, double> parse_name_value(const std::string& text);
 // The check of a --param value, with parse_name_value's message.
 CLI::Validator name_value();
 
+// A double as text that parses back to the same double (%.17g).
+std::string exact_text(double value);
+
 // Parses `args` (without the program name). Returns std::nullopt to go on, or
 // the exit code to return now: 0 after --help (printed on stdout), 2 after a
 // bad command line (one line "<app name>: <message> (see --help)" on stderr).

@@ -31,6 +31,7 @@ class InprocBus : public sim::RunBus {
 
   void publish_sensors(const fleet::robot_sensors_t& msg) override;
   void publish_world(const fleet::world_state_t& msg) override { outside_.publish_world(msg); }
+  void publish_scene(const fleet::scene_t& msg) override { outside_.publish_scene(msg); }
   void publish_event(const fleet::fleet_event_t& msg) override { outside_.publish_event(msg); }
   void publish_control(const fleet::run_control_t& msg) override;
   void wait(int timeout_ms, sim::RunInbox& inbox) override;

@@ -11,6 +11,7 @@ set(FLEET_LCM_TYPES
   robot_sensors_t
   robot_state_t
   run_control_t
+  scene_t
   world_state_t
 )
 

@@ -18,6 +18,7 @@ std::unique_ptr<lcm::LCM> open_lcm(const std::string& url);
 std::string sensors_channel(int robot_id);
 std::string command_channel(int robot_id);
 inline constexpr const char* kWorldChannel = "FLEET_WORLD";
+inline constexpr const char* kSceneChannel = "FLEET_SCENE";  // on the FLEET_WORLD lane
 inline constexpr const char* kEventsChannel = "FLEET_EVENTS";
 inline constexpr const char* kHelloChannel = "FLEET_HELLO";
 inline constexpr const char* kControlChannel = "FLEET_CONTROL";

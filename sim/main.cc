@@ -2,6 +2,8 @@
 // to run_world_process (sim/runner/world_process.h), which does the rest.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <string>
 
@@ -158,6 +160,25 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
   return 0;
 }
 
+// FLEET_SCENE carries the scenario's text and the flags that changed it, so a
+// log can be re-simulated (tools/fleet resim).
+void record_how_it_was_made(const Flags& flags, fleet::sim::ProcessOptions& options) {
+  std::ifstream in(flags.scenario);
+  std::ostringstream text;
+  text << in.rdbuf();
+  options.scenario_file = std::filesystem::path(flags.scenario).filename().string();
+  options.scenario_text = text.str();
+  auto& args = options.world_args;
+  if (flags.agents) args.insert(args.end(), {"--agents", std::to_string(*flags.agents)});
+  if (flags.seed) args.insert(args.end(), {"--seed", std::to_string(*flags.seed)});
+  if (flags.max_time_s) args.insert(args.end(), {"--max-time", fleet::common::exact_text(*flags.max_time_s)});
+  if (flags.moving) args.insert(args.end(), {"--moving", std::to_string(*flags.moving)});
+  if (flags.obstacle_speed_mps) {
+    args.insert(args.end(), {"--obstacle-speed", fleet::common::exact_text(*flags.obstacle_speed_mps)});
+  }
+  if (flags.moving_kind) args.insert(args.end(), {"--moving-kind", *flags.moving_kind});
+}
+
 int do_main(int argc, char** argv) {
   Flags flags;
   flags.process.lcm_url = fleet::protocol::kDefaultLcmUrl;
@@ -193,6 +214,7 @@ int do_main(int argc, char** argv) {
 
   fleet::sim::ProcessOptions options = flags.process;
   options.lockstep = flags.mode == "lockstep";
+  record_how_it_was_made(flags, options);
   fleet::common::install_stop_handlers();
   if (flags.inproc) {
     fleet::inproc::InprocAgents agents;

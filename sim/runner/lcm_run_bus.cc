@@ -39,6 +39,8 @@ void LcmRunBus::publish_sensors(const fleet::robot_sensors_t& msg) {
 
 void LcmRunBus::publish_world(const fleet::world_state_t& msg) { world_lane_->publish(protocol::kWorldChannel, &msg); }
 
+void LcmRunBus::publish_scene(const fleet::scene_t& msg) { world_lane_->publish(protocol::kSceneChannel, &msg); }
+
 void LcmRunBus::publish_event(const fleet::fleet_event_t& msg) { control_->publish(protocol::kEventsChannel, &msg); }
 
 void LcmRunBus::publish_control(const fleet::run_control_t& msg) {

@@ -19,6 +19,7 @@ class LcmRunBus : public RunBus {
 
   void publish_sensors(const fleet::robot_sensors_t& msg) override;
   void publish_world(const fleet::world_state_t& msg) override;
+  void publish_scene(const fleet::scene_t& msg) override;
   void publish_event(const fleet::fleet_event_t& msg) override;
   void publish_control(const fleet::run_control_t& msg) override;
   void wait(int timeout_ms, RunInbox& inbox) override;

@@ -12,6 +12,7 @@
 #include <fleet/robot_command_t.hpp>
 #include <fleet/robot_sensors_t.hpp>
 #include <fleet/run_control_t.hpp>
+#include <fleet/scene_t.hpp>
 #include <fleet/world_state_t.hpp>
 
 namespace fleet::sim {
@@ -32,6 +33,7 @@ class RunBus {
   virtual ~RunBus() = default;
   virtual void publish_sensors(const fleet::robot_sensors_t& msg) = 0;
   virtual void publish_world(const fleet::world_state_t& msg) = 0;
+  virtual void publish_scene(const fleet::scene_t& msg) = 0;
   virtual void publish_event(const fleet::fleet_event_t& msg) = 0;
   virtual void publish_control(const fleet::run_control_t& msg) = 0;
   // Delivers to `inbox` what arrives within `timeout_ms` (returns once at least

@@ -34,6 +34,23 @@ void fill_neighbours(const std::vector<NeighbourReading>& readings, std::vector<
   }
 }
 
+fleet::body_t to_wire_body(const BodySnapshot& b, const World& world) {
+  fleet::body_t out;
+  out.id = b.tag.id;
+  out.kind = protocol::to_wire(protocol_body_kind(b.tag.kind).value_or(protocol::BodyKind::kStatic));
+  if (b.tag.kind == BodyKind::kMoving && world.is_pedestrian(b.tag.id)) {
+    out.kind = protocol::to_wire(protocol::BodyKind::kPedestrian);
+  }
+  out.x_m = static_cast<float>(b.center_m.x());
+  out.y_m = static_cast<float>(b.center_m.y());
+  out.z_m = static_cast<float>(b.center_m.z());
+  out.yaw_rad = static_cast<float>(b.yaw_rad);
+  out.half_x_m = static_cast<float>(b.half_extents_m.x());
+  out.half_y_m = static_cast<float>(b.half_extents_m.y());
+  out.half_z_m = static_cast<float>(b.half_extents_m.z());
+  return out;
+}
+
 }  // namespace
 
 RunCoordinator::RunCoordinator(const Scenario& scenario, const ProcessOptions& options, RunBus& bus, RunClock& clock,
@@ -73,11 +90,13 @@ int RunCoordinator::run() {
   console_.say("fleet-sim: run " + options_.run_id + ", scenario " + scenario_.name + ", " +
                std::to_string(loop_.robot_count()) + " robots, " + (options_.lockstep ? "lockstep" : "realtime") +
                ", lcm " + options_.lcm_url + ", " + std::to_string(layout_.lanes) + " robot lanes");
+  publish_scene();  // a viewer or recorder started before the world has it at once
   if (!wait_for_agents()) return finish("aborted");
   publish_control(fleet::run_control_t::START, -1, 0, "");
   wall_start_us_ = clock_.now_us();
   const int64_t max_ticks = static_cast<int64_t>(std::ceil(scenario_.stepping.max_time_s / loop_.world().dt_s() - 1e-9));
   for (tick_ = 0; tick_ < max_ticks; ++tick_) {
+    if (tick_ % kSceneEveryTicks == 0) publish_scene();  // for late listeners, deterministic in ticks
     if (clock_.stop_requested()) {
       abort_reason_ = "stopped by a signal";
       return finish("aborted");
@@ -424,22 +443,10 @@ void RunCoordinator::publish_world() {
   msg.scenario = scenario_.name;
   msg.arena_x_m = static_cast<float>(scenario_.arena.size_x_m);
   msg.arena_y_m = static_cast<float>(scenario_.arena.size_y_m);
-  msg.bodies.resize(bodies_.size());
-  for (size_t i = 0; i < bodies_.size(); ++i) {
-    const BodySnapshot& b = bodies_[i];
-    fleet::body_t& out = msg.bodies[i];
-    out.id = b.tag.id;
-    out.kind = protocol::to_wire(protocol_body_kind(b.tag.kind).value_or(protocol::BodyKind::kStatic));
-    if (b.tag.kind == BodyKind::kMoving && loop_.world().is_pedestrian(b.tag.id)) {
-      out.kind = protocol::to_wire(protocol::BodyKind::kPedestrian);
-    }
-    out.x_m = static_cast<float>(b.center_m.x());
-    out.y_m = static_cast<float>(b.center_m.y());
-    out.z_m = static_cast<float>(b.center_m.z());
-    out.yaw_rad = static_cast<float>(b.yaw_rad);
-    out.half_x_m = static_cast<float>(b.half_extents_m.x());
-    out.half_y_m = static_cast<float>(b.half_extents_m.y());
-    out.half_z_m = static_cast<float>(b.half_extents_m.z());
+  msg.bodies.clear();  // what moves; the statics are in FLEET_SCENE
+  for (const BodySnapshot& b : bodies_) {
+    if (b.tag.kind == BodyKind::kStatic) continue;
+    msg.bodies.push_back(to_wire_body(b, loop_.world()));
   }
   msg.num_bodies = static_cast<int32_t>(msg.bodies.size());
   msg.robots.resize(agents_.size());
@@ -460,6 +467,30 @@ void RunCoordinator::publish_world() {
   }
   msg.num_robots = static_cast<int32_t>(msg.robots.size());
   bus_.publish_world(msg);
+}
+
+void RunCoordinator::publish_scene() {
+  fleet::scene_t& msg = scene_msg_;
+  if (msg.scenario.empty()) {  // the first time: everything but the clock
+    msg.run_id = options_.run_id;
+    msg.scenario = scenario_.name;
+    msg.seed = static_cast<int64_t>(scenario_.seed);
+    msg.arena_x_m = static_cast<float>(scenario_.arena.size_x_m);
+    msg.arena_y_m = static_cast<float>(scenario_.arena.size_y_m);
+    loop_.world().snapshot(bodies_);
+    for (const BodySnapshot& b : bodies_) {
+      if (b.tag.kind == BodyKind::kStatic) msg.statics.push_back(to_wire_body(b, loop_.world()));
+    }
+    msg.num_statics = static_cast<int32_t>(msg.statics.size());
+    msg.scenario_file = options_.scenario_file;
+    msg.scenario_text = options_.scenario_text;
+    msg.world_args = options_.world_args;
+    msg.num_world_args = static_cast<int32_t>(msg.world_args.size());
+    msg.mode = options_.lockstep ? "lockstep" : "realtime";
+  }
+  msg.utime = sim_utime(loop_.world().sim_time_s());
+  msg.tick = tick_;
+  bus_.publish_scene(msg);
 }
 
 void RunCoordinator::publish_event(int8_t kind, int robot_id, int8_t other_kind, int other_id, const std::string& text) {

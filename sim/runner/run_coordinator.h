@@ -32,7 +32,15 @@ struct ProcessOptions {
   double rejoin_timeout_s{10.0}; // every agent lost: wait this long for one to come back
   double command_timeout_s{0.25};  // realtime: an older command brakes the robot
   double status_interval_s{0.5};   // status lines on stdout
+  // Recorded in FLEET_SCENE so a log can be re-simulated: the scenario file's
+  // name and text, and the fleet-sim flags that changed the scenario.
+  std::string scenario_file;
+  std::string scenario_text;
+  std::vector<std::string> world_args;
 };
+
+// FLEET_SCENE is published before the first tick and again every this many ticks.
+inline constexpr int64_t kSceneEveryTicks = 300;
 
 // Exit codes of fleet-sim.
 inline constexpr int kExitCompleted = 0;  // all_reached or timeout
@@ -96,6 +104,7 @@ class RunCoordinator : private RunInbox {
   void publish_sensors(int id);
   void fill_rays(const std::vector<RayHit>& hits, std::vector<fleet::ray_reading_t>& out) const;
   void publish_world();
+  void publish_scene();
   void publish_event(int8_t kind, int robot_id, int8_t other_kind, int other_id, const std::string& text);
   void publish_control(int8_t kind, int robot_id, int32_t pid, const std::string& reason);
 
@@ -109,6 +118,7 @@ class RunCoordinator : private RunInbox {
   std::vector<AgentSlot> agents_;
   std::vector<BodySnapshot> bodies_;
   fleet::world_state_t world_msg_;      // reused: its arrays keep their capacity
+  fleet::scene_t scene_msg_;            // built once: statics do not move
   fleet::robot_sensors_t sensors_msg_;
   CommandLimits limits_;
   RejectionCounts rejected_;

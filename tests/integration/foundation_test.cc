@@ -4,6 +4,7 @@
 #include <chrono>
 #include <thread>
 
+#include <fleet/scene_t.hpp>
 #include <fleet/world_state_t.hpp>
 #include <gtest/gtest.h>
 
@@ -73,6 +74,29 @@ TEST(Foundation, AgentStartedAfterTheWorldIsUp) {
   EXPECT_EQ(run.finish(), 0);
   EXPECT_EQ(agent.wait_for(10.0).value_or(-1), 0);
   expect_reached_without_collision(run.summary());
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Foundation, TheSceneIsRecordedOnceAndTheFramesCarryOnlyWhatMoves) {
+  FleetRun run("scene_split", {"four_cubes", 1, {"--max-time", "6", "--moving", "3"}});
+  run.start();
+  ASSERT_EQ(run.finish(), 0);
+  const auto scenes = log::read_channel<fleet::scene_t>(run.log_path(), "FLEET_SCENE");
+  ASSERT_GE(scenes.size(), 2u) << "before the first tick and every 300 ticks";
+  const fleet::scene_t& scene = scenes.front();
+  EXPECT_EQ(scene.scenario, "four_cubes");
+  EXPECT_EQ(scene.num_statics, 4 + 4) << "four walls and the four cubes";
+  for (const fleet::body_t& body : scene.statics) EXPECT_EQ(int{body.kind}, int{fleet::body_t::KIND_STATIC});
+  EXPECT_EQ(scene.scenario_file, "four_cubes.yaml");
+  EXPECT_NE(scene.scenario_text.find("name: four_cubes"), std::string::npos) << "the file's own text";
+  EXPECT_EQ(scene.world_args, (std::vector<std::string>{"--agents", "1", "--max-time", "6", "--moving", "3"}));
+  EXPECT_EQ(scene.mode, "lockstep");
+  const auto frames = log::read_channel<fleet::world_state_t>(run.log_path(), "FLEET_WORLD");
+  ASSERT_FALSE(frames.empty());
+  for (const auto& frame : frames) {
+    EXPECT_EQ(frame.num_bodies, 3 + 1) << "three moving obstacles and the robot, no statics";
+    for (const fleet::body_t& body : frame.bodies) ASSERT_NE(int{body.kind}, int{fleet::body_t::KIND_STATIC});
+  }
   EXPECT_TRUE(run.leftovers().empty());
 }
 

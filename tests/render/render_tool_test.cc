@@ -14,6 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fleet/scene_t.hpp>
+#include <fleet/world_state_t.hpp>
+
 #include "tests/render/test_log.h"
 #include "tools/render/palette.h"
 #include "tools/render/png.h"
@@ -164,6 +167,52 @@ TEST_F(RenderToolTest, PathPictureShowsEachRobotsPathInItsColour) {
                                   dir_);
   EXPECT_EQ(ffprobe.exit_code, 0) << ffprobe.err;
   EXPECT_THAT(ffprobe.out, HasSubstr("png,800,600"));
+}
+
+// FLEET_WORLD carries only what moves and FLEET_SCENE the statics: the renderer
+// draws the same picture as from a log whose every frame held everything.
+TEST_F(RenderToolTest, StaticsFromTheSceneMessageDrawTheSamePicture) {
+  const std::vector<test::RawEvent> full = test::synthetic_run(60, 2);
+  std::vector<test::RawEvent> split;
+  bool scene_written = false;
+  for (const test::RawEvent& event : full) {
+    if (event.channel != "FLEET_WORLD") {
+      split.push_back(event);
+      continue;
+    }
+    fleet::world_state_t world;
+    ASSERT_GT(world.decode(event.data.data(), 0, static_cast<int>(event.data.size())), 0);
+    fleet::scene_t scene{};
+    std::vector<fleet::body_t> moving;
+    for (const fleet::body_t& body : world.bodies) {
+      (body.kind == fleet::body_t::KIND_STATIC ? scene.statics : moving).push_back(body);
+    }
+    if (!scene_written) {
+      scene.run_id = world.run_id;
+      scene.scenario = world.scenario;
+      scene.num_statics = static_cast<int32_t>(scene.statics.size());
+      split.push_back(test::encode_event("FLEET_SCENE", scene, event.timestamp_us - 1));
+      scene_written = true;
+    }
+    world.bodies = moving;
+    world.num_bodies = static_cast<int32_t>(moving.size());
+    split.push_back(test::encode_event("FLEET_WORLD", world, event.timestamp_us));
+  }
+  test::write_log(path("full.lcmlog"), full);
+  test::write_log(path("split.lcmlog"), split);
+  ASSERT_EQ(render({path("full.lcmlog"), "--paths", path("full.png"), "--size", "400x300"}).exit_code, 0);
+  const ProcessResult run = render({path("split.lcmlog"), "--paths", path("split.png"), "--size", "400x300"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Image a = read_png(path("full.png"));
+  const Image b = read_png(path("split.png"));
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < a.rgb.size(); ++i) differ += a.rgb[i] != b.rgb[i];
+  EXPECT_EQ(differ, 0u) << "the statics of FLEET_SCENE are drawn as if every frame held them";
+  if (differ != 0) {
+    fs::copy_file(path("full.png"), std::string(FLEET_BINARY_DIR) + "/full.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(path("split.png"), std::string(FLEET_BINARY_DIR) + "/split.png", fs::copy_options::overwrite_existing);
+  }
 }
 
 TEST_F(RenderToolTest, OurPngReaderReadsFfmpegsPngs) {

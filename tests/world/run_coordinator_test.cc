@@ -85,6 +85,7 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
     pending.push_back({at, false, {}, c});
   }
   void publish_world(const fleet::world_state_t& msg) override { frames.push_back(msg); }
+  void publish_scene(const fleet::scene_t& msg) override { scenes.push_back(msg); }
   void publish_event(const fleet::fleet_event_t& msg) override { events.push_back(msg); }
   void publish_control(const fleet::run_control_t& msg) override {
     controls.push_back(msg);
@@ -148,6 +149,7 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
   int64_t stop_at_us{-1};
   std::string run_id{"abcdef012345"};
   std::vector<fleet::world_state_t> frames;
+  std::vector<fleet::scene_t> scenes;
   std::vector<fleet::fleet_event_t> events;
   std::vector<fleet::run_control_t> controls;
   std::vector<std::string> said;

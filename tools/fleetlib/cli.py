@@ -188,6 +188,9 @@ def make_run_parser():
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                         help="controller parameter for every agent (fleet-agent --help lists "
                              "them); repeatable")
+    parser.add_argument("--record-sensors", action="store_true",
+                        help="also record every FLEET_SENSORS_<id> message (left out by default: "
+                             "the world recomputes them from the recorded commands)")
     parser.add_argument("--inproc", action="store_true",
                         help="run every robot's controller inside the world process (no agent "
                              "processes; the same commands, frame for frame, faster sweeps)")

@@ -109,6 +109,9 @@ def check_scenario(sim_exe, scenario_file, agents, seed, extra=()):
     return robots, info
 
 
+NOT_SENSORS_REGEX = "(?!FLEET_SENSORS_).*"  # LCM anchors it: every channel but the sensors
+
+
 def default_out_dir(runs_dir, scenario_name, now=None):
     """runs/<scenario>-<YYYYmmdd-HHMMSS>, with -2, -3 ... when taken."""
     stamp = (now or datetime.now()).strftime("%Y%m%d-%H%M%S")
@@ -209,6 +212,10 @@ class Run:
             ready.unlink()
         argv = [exe, "--lcm-url", url, "--lanes", str(self.lanes), "--ready-file", str(ready),
                 "--until-run-end", str(log_path)]
+        if not getattr(self.args, "record_sensors", False):
+            # The world re-computes every sensor message from the recorded commands (resim):
+            # without them a tick costs a third less log (docs/BENCHMARKS.md, log bytes per tick).
+            argv[1:1] = ["--channel", NOT_SENSORS_REGEX]
         # The recorder yields the CPU to the world and the agents and catches up from its
         # unbounded queue and kernel buffers (a lockstep tick waits for them, not for it): 10
         # agents on 2 cores run ~30% faster. fleet-logcheck still proves nothing was lost.

@@ -81,6 +81,13 @@ void to_frame(const fleet::world_state_t& message, Frame& frame) {
   }
 }
 
+void statics_of(const fleet::scene_t& scene, std::vector<Body>& statics) {
+  statics.clear();
+  for (const fleet::body_t& source : scene.statics) {
+    if (protocol::body_kind_from_wire(source.kind)) statics.push_back(to_body(source));
+  }
+}
+
 Frame to_frame(const fleet::world_state_t& message) {
   Frame frame;
   to_frame(message, frame);

@@ -29,6 +29,7 @@ namespace fleet::render {
 namespace {
 
 constexpr const char* kWorldChannel = "FLEET_WORLD";
+constexpr const char* kSceneChannel = "FLEET_SCENE";  // the statics, before the frames that need them
 
 // Feeds each decodable FLEET_WORLD frame of the log to `visit(index, frame)`.
 struct WorldPass {
@@ -44,9 +45,20 @@ WorldPass for_each_world_frame(const std::string& path, Visit&& visit) {
   log::LogReader reader(path);
   log::LogEvent event;
   fleet::world_state_t message;
+  fleet::scene_t scene;
+  std::vector<Body> statics;
   Frame frame;
   int64_t index = 0;
   while (reader.next(event)) {
+    if (event.channel == kSceneChannel) {
+      const int size = static_cast<int>(event.data.size());
+      if (scene.decode(event.data.data(), 0, size) == size) {
+        statics_of(scene, statics);
+      } else {
+        ++pass.undecodable;
+      }
+      continue;
+    }
     if (event.channel != kWorldChannel) {
       ++pass.other_events;
       continue;
@@ -57,6 +69,7 @@ WorldPass for_each_world_frame(const std::string& path, Visit&& visit) {
     if (ok) {
       try {
         to_frame(message, frame);
+        frame.bodies.insert(frame.bodies.begin(), statics.begin(), statics.end());
       } catch (const std::runtime_error&) {
         ok = false;
       }
