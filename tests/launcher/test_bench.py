@@ -14,7 +14,11 @@ import tempfile
 import unittest
 from pathlib import Path
 
-from launcher_support import FLEET, ROOT, processes_mentioning
+import pyenv_support
+
+pyenv_support.require_modules("matplotlib")
+
+from launcher_support import FLEET, ROOT, processes_mentioning  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "tools"))
 from fleetlib import bench, bench_plot  # noqa: E402 (needs the path above)
@@ -130,29 +134,35 @@ class PureParts(unittest.TestCase):
         self.assertIn("NOT MET renderer", text)
         self.assertIn("met     world at N=1000 < 200 MB", text)
 
-    def test_plot_draws_every_series_in_its_colour(self):
-        canvas = bench_plot.plot(sample_document())
-        colours = {canvas.pixel(x, y) for x in range(canvas.width) for y in range(canvas.height)}
-        for colour in (bench_plot.WORLD_COLOR, bench_plot.LOCKSTEP_COLOR, bench_plot.BARE_COLOR,
-                       bench_plot.FLOOR_COLOR):
-            self.assertIn(colour, colours)
-        self.assertTrue(canvas.to_png().startswith(b"\x89PNG\r\n\x1a\n"))
+    def test_plot_curves_are_the_measured_series(self):
+        labels = [c[0] for c in bench_plot.curves(sample_document())]
+        self.assertEqual(labels, ["bare ODE loop", "world alone", "lockstep over LCM"])
+        for _, _, good, _ in bench_plot.curves(sample_document()):
+            self.assertTrue(good)
+            self.assertEqual(good, sorted(good))
 
     def test_plot_shows_the_one_port_curve_only_when_lanes_were_measured(self):
         doc = sample_document()
         doc["lockstep_one_port"] = [{"agents": n, "ticks_per_s": 900.0 / n} for n in (1, 10)]
-        canvas = bench_plot.plot(doc)  # lanes not measured: the one-port rows are the default's
-        colours = {canvas.pixel(x, y) for x in range(canvas.width) for y in range(canvas.height)}
-        self.assertNotIn(bench_plot.ONE_PORT_COLOR, colours)
+        self.assertNotIn("lockstep, one port", [c[0] for c in bench_plot.curves(doc)])
         doc["lockstep_lanes"] = "launcher default (--lanes auto)"
-        canvas = bench_plot.plot(doc)
-        colours = {canvas.pixel(x, y) for x in range(canvas.width) for y in range(canvas.height)}
-        self.assertIn(bench_plot.ONE_PORT_COLOR, colours)
+        one_port = [c for c in bench_plot.curves(doc) if c[0] == "lockstep, one port"]
+        self.assertEqual(one_port[0][2], [(1, 900.0), (10, 90.0)])
 
-    def test_plot_of_an_empty_document_still_draws_axes(self):
-        canvas = bench_plot.plot(bench.make_document("m", "d", None, [], [], {}, {}))
-        self.assertIn(bench_plot.AXIS, {canvas.pixel(bench_plot.LEFT, y)
-                                        for y in range(canvas.height)})
+    def test_runs_that_lost_agents_are_drawn_apart(self):
+        doc = sample_document()
+        doc["lockstep"] = [{"agents": 1, "ticks_per_s": 500.0},
+                           {"agents": 10, "ticks_per_s": 50.0, "lost_agents": 2}]
+        lockstep = [c for c in bench_plot.curves(doc) if c[0] == "lockstep over LCM"][0]
+        self.assertEqual((lockstep[2], lockstep[3]), ([(1, 500.0)], [(10, 50.0)]))
+
+    def test_plot_is_a_real_png_even_of_an_empty_document(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "scaling.png"
+            bench_plot.write_plot(sample_document(), path)
+            pyenv_support.assert_png(self, path, min_width=600)
+            bench_plot.write_plot(bench.make_document("m", "d", None, [], [], {}, {}), path)
+            pyenv_support.assert_png(self, path, min_width=600)
 
 
 class RealQuickBench(unittest.TestCase):
@@ -218,7 +228,7 @@ class RealQuickBench(unittest.TestCase):
             self.assertLessEqual(row["p50_ms"], row["p99_ms"])
 
     def test_scaling_plot_is_written(self):
-        self.assertTrue((self.out / "scaling.png").read_bytes().startswith(b"\x89PNG"))
+        pyenv_support.assert_png(self, self.out / "scaling.png", min_width=600)
 
     def test_no_process_outlives_the_bench(self):
         self.assertEqual(processes_mentioning(str(self.out)), [])

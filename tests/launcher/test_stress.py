@@ -1,58 +1,34 @@
-"""`tools/fleet stress`: the pure sweep parts (plan, rows, cells, table, CSV, progress, PNG),
-whole sweeps against the fake world and agents, and one small sweep with the real fleet-sim and
-fleet-agent of the build tree (FLEET_TEST_BUILD_DIR, set by ctest; else build/), skipped while
-they are not built."""
+"""`tools/fleet stress`: the pure sweep parts (plan, rows, cells, table, CSV, progress), the
+matplotlib plot, whole sweeps against the fake world and agents, and one small sweep with the real
+fleet-sim and fleet-agent of the build tree (FLEET_TEST_BUILD_DIR, set by ctest; else build/),
+skipped while they are not built. Needs matplotlib: run by build/pyenv's python (pyenv_support)."""
 
 import csv
 import io
+import math
 import os
 import pty
 import re
 import shutil
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
 import unittest
-import zlib
 from pathlib import Path
 
-from launcher_support import FLEET, ROOT, LauncherTestCase, processes_mentioning
-from fleetlib import png, stress
+import pyenv_support
+
+pyenv_support.require_modules("matplotlib")
+
+from launcher_support import FLEET, ROOT, LauncherTestCase, processes_mentioning  # noqa: E402
+from fleetlib import compare, stress, stress_plot  # noqa: E402
 
 REAL_BUILD = Path(os.environ.get("FLEET_TEST_BUILD_DIR") or ROOT / "build")
 REAL_NEEDED = [REAL_BUILD / "sim" / "fleet-sim", REAL_BUILD / "agent" / "fleet-agent",
                REAL_BUILD / "tools" / "logger" / "fleet-logger",
                REAL_BUILD / "tools" / "logcheck" / "fleet-logcheck",
                ROOT / "scenarios" / "crowd.yaml"]
-
-
-def decode_png(data):
-    """(width, height, rows of RGB bytes) of an 8-bit RGB PNG with filter 0 rows."""
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    pos, idat, width, height = 8, b"", 0, 0
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        crc = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])[0]
-        assert crc == zlib.crc32(kind + body) & 0xFFFFFFFF
-        if kind == b"IHDR":
-            width, height = struct.unpack(">II", body[:8])
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw = zlib.decompress(idat)
-    stride = width * 3 + 1
-    return width, height, [raw[y * stride + 1:(y + 1) * stride] for y in range(height)]
-
-
-def colors_in(rows):
-    """Every distinct RGB colour of a decoded image."""
-    found = set()
-    for row in rows:
-        found.update(tuple(row[i:i + 3]) for i in range(0, len(row), 3))
-    return found
 
 
 ROBOT = {"status": "reached", "reached_goal": True, "time_to_goal_s": 10.0,
@@ -195,50 +171,43 @@ class SweepParts(unittest.TestCase):
         self.assertEqual(stress.progress_text(4, 4, 0, 0, 3725.0, width=0),
                          "4/4 runs, 0 failed, 0 running, elapsed 1:02:05, eta 0:00")
 
-    def test_nice_ticks(self):
-        self.assertEqual(stress.nice_ticks(3.7), [0.0, 1.0, 2.0, 3.0, 4.0])
-        self.assertEqual(stress.nice_ticks(8.0), [0.0, 2.0, 4.0, 6.0, 8.0])
-        self.assertEqual(stress.nice_ticks(0.013), [0.0, 0.005, 0.01, 0.015])
-        self.assertEqual(stress.nice_ticks(0.0), [0.0, 1.0])
+    def test_plot_series_have_error_bars_over_the_seeds(self):
+        rows = []
+        for spec in stress.plan_runs([1, 4], [0, 10], [None], 2):
+            outcome = "timeout" if spec.agents == 4 and spec.seed == 2 else "all_reached"
+            robot = dict(ROBOT, collisions={"static": spec.seed, "moving": 0, "robot": 0})
+            rows.append(stress.result_row(spec, 0, summary_of(outcome, [robot] * spec.agents),
+                                          "d", "s"))
+        lines = stress_plot.series(rows)
+        self.assertEqual(list(lines), [(1, None, None), (4, None, None)])
+        four = lines[(4, None, None)]
+        self.assertEqual([p["moving"] for p in four], [0, 10])
+        self.assertEqual([p["runs"] for p in four], [2, 2])
+        self.assertEqual(four[0]["success"], 0.5)
+        self.assertEqual((four[0]["success_low"], four[0]["success_high"]),
+                         compare.wilson_interval(1, 2))
+        # 60 simulated s: seed s gives s collisions per robot-minute; 1.5 +- sd of (1, 2).
+        self.assertAlmostEqual(four[0]["collisions"], 1.5)
+        self.assertAlmostEqual(four[0]["collisions_sd"], math.sqrt(0.5))
+        self.assertEqual(lines[(1, None, None)][1]["success"], 1.0)
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "stress.png"
+            stress_plot.write_plot(rows, path, "stress: s, 2 seeds")
+            pyenv_support.assert_png(self, path, min_width=800)
+            stress_plot.write_plot([], path, "stress: nothing ran")  # still a figure
+            pyenv_support.assert_png(self, path)
 
-    def test_plot_draws_a_line_per_agent_count_in_both_panels(self):
-        cell = {"runs": 1, "failed_runs": 0, "reached_fraction": 1.0,
-                "mean_time_to_goal_s": 1.0, "real_time_factor": 1.0}
-        cells = {(1, 0, None, None): dict(cell, success_rate=1.0, collisions_per_robot_min=0.0),
-                 (1, 10, None, None): dict(cell, success_rate=0.5, collisions_per_robot_min=4.0),
-                 (4, 0, None, None): dict(cell, success_rate=0.0, collisions_per_robot_min=2.0),
-                 (4, 10, None, None): dict(cell, success_rate=0.0, collisions_per_robot_min=None)}
-        canvas = stress.plot(cells)
-        width, height, rows = decode_png(canvas.to_png())
-        self.assertEqual((width, height), (canvas.width, canvas.height))
-        blue, red = stress.PALETTE[0], stress.PALETTE[1]
-        self.assertTrue({blue, red} <= colors_in(rows))
-        left, top, pad = stress.MARGIN_LEFT, stress.MARGIN_TOP, 20
-        x0 = left + pad
-        x1 = left + stress.PANEL_W - pad
-        bottom = top + stress.PANEL_H
-        # Success panel: 1 robot from 100 % at 0 to 50 % at 10, 4 robots flat at 0 %.
-        self.assertEqual(canvas.pixel(x0, top), blue)
-        self.assertEqual(canvas.pixel(x1, top + stress.PANEL_H // 2), blue)
-        self.assertEqual(canvas.pixel((x0 + x1) // 2, top + stress.PANEL_H // 4), blue)
-        self.assertEqual(canvas.pixel(x0, bottom), red)
-        # Collision panel (ticks 0..4): 1 robot 0 -> 4, 4 robots only at 0 moving (2 hits).
-        right = left + stress.PANEL_W + stress.GAP
-        self.assertEqual(canvas.pixel(right + stress.PANEL_W - pad, top), blue)
-        self.assertEqual(canvas.pixel(right + pad, top + stress.PANEL_H // 2), red)
-        self.assertEqual(canvas.pixel(right + stress.PANEL_W - pad, top + stress.PANEL_H // 3),
-                         (255, 255, 255))
-
-    def test_plot_labels_speeds_when_several(self):
-        self.assertEqual(stress.series_label(4, 1.5, None, True), "4 ROBOTS 1.5 M/S")
-        self.assertEqual(stress.series_label(1, None, None, False), "1 ROBOT")
-        self.assertEqual(stress.series_label(2, None, "social_force", False, True),
-                         "2 ROBOTS SOCIAL FORCE")
-        cell = {"success_rate": 1.0, "collisions_per_robot_min": 1.0}
-        lines = stress.series({(1, 0, 0.5, None): cell, (1, 5, 0.5, None): cell,
-                               (1, 0, None, None): cell}, "success_rate")
+    def test_plot_labels_speeds_and_kinds_when_several(self):
+        self.assertEqual(stress_plot.series_label(4, 1.5, None, True), "4 robots, 1.5 m/s")
+        self.assertEqual(stress_plot.series_label(1, None, None, False), "1 robot")
+        self.assertEqual(stress_plot.series_label(2, None, "social_force", False, True),
+                         "2 robots, social force")
+        rows = [stress.result_row(spec, 0, summary_of("all_reached", [ROBOT]), "d", "s")
+                for spec in [stress.RunSpec(1, 0, 0.5, 1), stress.RunSpec(1, 5, 0.5, 1),
+                             stress.RunSpec(1, 0, None, 1)]]
+        lines = stress_plot.series(rows)
         self.assertEqual(list(lines), [(1, None, None), (1, 0.5, None)])
-        self.assertEqual(lines[(1, 0.5, None)], [(0, 1.0), (5, 1.0)])
+        self.assertEqual([p["moving"] for p in lines[(1, 0.5, None)]], [0, 5])
 
     def test_moving_kind_is_one_more_axis(self):
         self.assertEqual(stress.parse_kind_list("social_force,blind"), ["blind", "social_force"])
@@ -252,25 +221,6 @@ class SweepParts(unittest.TestCase):
         cells = stress.aggregate(rows)
         self.assertEqual(list(cells)[:2], [(1, 0, None, "blind"), (1, 0, None, "social_force")])
         self.assertIn("social_force", "\n".join(stress.format_table(cells)))
-
-    def test_text_has_the_letters_the_plot_needs(self):
-        canvas = png.Canvas(40, 20)
-        canvas.text(1, 1, "L", color=(0, 0, 255))
-        self.assertEqual(canvas.pixel(1, 13), (0, 0, 255))  # the foot of the L
-        self.assertEqual(canvas.pixel(9, 1), (255, 255, 255))
-        canvas.text(20, 1, "8", color=(0, 0, 255))  # png.py's own glyph
-        self.assertEqual(canvas.pixel(22, 1), (0, 0, 255))
-
-    def test_png_round_trip_and_text_ink(self):
-        canvas = png.Canvas(40, 20)
-        canvas.text(1, 1, "8", color=(0, 0, 255))
-        self.assertEqual(canvas.pixel(3, 1), (0, 0, 255))  # top bar of the 8, 2 px per dot
-        self.assertEqual(canvas.pixel(0, 0), (255, 255, 255))
-        width, height, rows = decode_png(canvas.to_png())
-        self.assertEqual((width, height), (40, 20))
-        self.assertEqual(tuple(rows[1][9:12]), (0, 0, 255))
-        with self.assertRaisesRegex(ValueError, "expected 12 bytes"):
-            png.encode_png(2, 2, b"\0" * 11)
 
 
 def read_rows(path):
@@ -319,8 +269,7 @@ class SweepsWithFakes(LauncherTestCase):
                       table)
         self.assertIn(["1", "0", "-", "1", "0", "100%", "100%", "18.00", "6.00", "8.5", "20.0"],
                       table)
-        width, height, _ = decode_png((out / "stress.png").read_bytes())
-        self.assertGreater(width * height, 0)
+        pyenv_support.assert_png(self, out / "stress.png", min_width=800)
         # Not a terminal: one progress line per finished run.
         self.assertEqual(len(re.findall(r"\d/4 runs, 0 failed", result.stdout)), 4)
         urls = lcm_urls(out)
@@ -455,7 +404,7 @@ class RealSweep(unittest.TestCase):
         table = table_lines(result.stdout)
         self.assertEqual(sum(1 for line in table if line[:3] in (
             [a, m, "-"] for a in "12" for m in "05")), 4)
-        decode_png((out / "stress.png").read_bytes())
+        pyenv_support.assert_png(self, out / "stress.png", min_width=800)
         self.assertEqual(processes_mentioning(str(self.tmp)), [])
 
 

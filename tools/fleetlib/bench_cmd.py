@@ -16,7 +16,7 @@ import time
 from datetime import datetime, timezone
 from pathlib import Path
 
-from . import bench, bench_plot
+from . import bench, pyenv
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
 from .lcm_util import fresh_lcm_url
 
@@ -405,6 +405,8 @@ def bench_command(paths, argv):
     for exe in (paths.sim_exe, paths.agent_exe, paths.render_exe,
                 paths.build_dir / "tools" / "bench" / "fleet-lcm-pingpong"):
         paths.require(exe)  # nothing is started unless everything is built
+    pyenv.ensure_modules(paths, "bench", argv, ["matplotlib"])  # for the plot
+    from . import bench_plot  # needs matplotlib
     plan = bench.Plan(args.quick)
     started = datetime.now(timezone.utc).isoformat(timespec="seconds")
     print(f"bench: {plan.mode} run into {out_dir} (build {paths.build_dir})", flush=True)
@@ -414,7 +416,7 @@ def bench_command(paths, argv):
         (f" --out {args.out}" if args.out else "")
     (out_dir / "bench.json").write_text(json.dumps(doc, indent=2) + "\n")
     plot_path = out_dir / "scaling.png"
-    plot_path.write_bytes(bench_plot.plot(doc).to_png())
+    bench_plot.write_plot(doc, plot_path)
     print()
     for line in bench.format_report(doc):
         print(line)

@@ -1,14 +1,9 @@
 """The plots of `tools/fleet compare`, drawn with matplotlib (build/pyenv): success per
 controller and family with 95 % Wilson intervals, and at-fault collisions per robot-minute per
-controller and family, stacked by kind."""
+controller and family, stacked by kind. The backend is chosen in figures.py."""
 
-import matplotlib
-
-matplotlib.use("Agg")  # offscreen: no display needed
-
-import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
-
-from . import compare  # noqa: E402
+from . import compare
+from .figures import plt
 
 KIND_HATCH = {"static": "", "moving": "//", "robot": ".."}
 

@@ -11,7 +11,7 @@ import sys
 import time
 from pathlib import Path
 
-from . import lcm_util, stress
+from . import lcm_util, pyenv, stress
 from .display import StatusLine
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
 from .procs import Supervisor, signal_name
@@ -34,7 +34,8 @@ seeds (success = runs where every robot reached its goal, reached = share of rob
 hits/robot-min = collisions of all kinds per robot and simulated minute, at-fault/robot-min =
 the same for the collisions a robot drove into, mean time to goal, mean real-time factor) and
 draws DIR/stress.png (success rate and collisions per robot-minute against the moving-obstacle
-count, a line per agent count and speed). A progress bar shows on a terminal, a line per finished run otherwise.
+count, a line per agent count and speed, error bars over the seeds; matplotlib, from build/pyenv).
+A progress bar shows on a terminal, a line per finished run otherwise.
 
 Exit 0 when every run completed, 1 when any failed, 2 on bad input (nothing started), 128+N
 when interrupted by signal N (Ctrl-C stops every run; what finished is still written)."""
@@ -264,15 +265,16 @@ def write_outputs(out_dir, rows, title):
     """results.csv, the printed table and stress.png; returns the table's lines."""
     rows = sorted(rows, key=lambda r: stress.sort_key(stress.cell_key(r)) + (r["seed"],))
     (out_dir / "results.csv").write_text(stress.csv_text(rows))
-    cells = stress.aggregate(rows)
-    (out_dir / "stress.png").write_bytes(stress.plot(cells, title).to_png())
-    return stress.format_table(cells)
+    from . import stress_plot  # needs matplotlib (stress_command checked it is there)
+    stress_plot.write_plot(rows, out_dir / "stress.png", title)
+    return stress.format_table(stress.aggregate(rows))
 
 
 def stress_command(paths, argv):
     args = parse_args(argv)
     sim_exe = paths.require(paths.sim_exe)
     paths.require(paths.agent_exe)
+    pyenv.ensure_modules(paths, "stress", argv, ["matplotlib"])  # for the plot
     scenario_file = paths.resolve_scenario(args.scenario)
     plan = stress.plan_runs(args.agents, args.moving, args.speeds, args.seeds, args.kinds)
     check_plan(sim_exe, scenario_file, plan)
@@ -293,7 +295,7 @@ def stress_command(paths, argv):
     base_port = random.Random(os.getpid() ^ time.time_ns()).randrange(low, max(low + 1, high - span))
     sweep = Sweep(paths, args, out_dir, scenario_file, base_port)
     sweep.run(plan)
-    title = f"STRESS: {scenario_file.stem}, {args.seeds} SEED{'S' if args.seeds > 1 else ''}"
+    title = f"stress: {scenario_file.stem}, {args.seeds} seed{'s' if args.seeds > 1 else ''}"
     for line in write_outputs(out_dir, sweep.rows, title):
         print(line)
     print(f"stress: results {out_dir / 'results.csv'}  plot {out_dir / 'stress.png'}")
