@@ -5,7 +5,8 @@ import unittest
 
 from launcher_support import LauncherTestCase
 
-COMMANDS = ["setup", "demo", "test", "run", "render", "scenarios", "stress", "bench"]
+COMMANDS = ["setup", "demo", "test", "run", "render", "scenarios", "stress", "bench", "export",
+            "spy"]
 
 
 class Help(LauncherTestCase):
@@ -69,9 +70,10 @@ class UsageErrors(LauncherTestCase):
         self.assert_usage_error(["render", "x.lcmlog"], "fleet-render is not built")
 
     def test_commands_without_arguments_refuse_them(self):
-        for command in ("setup", "demo", "scenarios"):
+        for command in ("demo", "scenarios"):
             with self.subTest(command=command):
                 self.assert_usage_error([command, "extra"], "takes no arguments")
+        self.assert_usage_error(["setup", "extra"], "setup takes only --java")
 
 
 class Passthrough(LauncherTestCase):

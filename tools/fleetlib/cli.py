@@ -4,7 +4,8 @@ import argparse
 import subprocess
 import sys
 
-from . import bench_cmd, compare_cmd, render_cmd, run_cmd, scenarios_cmd, setup_cmd, stress_cmd
+from . import (bench_cmd, compare_cmd, export_cmd, render_cmd, run_cmd, scenarios_cmd, setup_cmd,
+               spy_cmd, stress_cmd)
 from .errors import EXIT_USAGE, FleetError
 from .paths import Paths
 
@@ -31,10 +32,12 @@ commands:
   bench       the benchmarks: world alone, lockstep over LCM, renderer, memory; bench.json
   compare     the navigation benchmark: a suite of scene families x controllers x seeds;
               results.csv, report.md, plots, --baseline regression check
+  export      convert a run's LCM log to an MCAP file for Foxglove (3D scene, per-robot plots)
+  spy         lcm-spy on a live run (or lcm-logplayer-gui + lcm-spy on a log), decoding our types
 
 exit status: 0 success, 1 failure, 2 bad input (nothing started), 128+N interrupted by signal N."""
 
-SETUP_HELP = f"""usage: tools/fleet setup
+SETUP_HELP = f"""usage: tools/fleet setup [--java]
 
 Makes the tree ready to use, idempotently and quickly when nothing changed:
   1. installs the Debian packages that dpkg does not report installed, with apt-get
@@ -42,6 +45,9 @@ Makes the tree ready to use, idempotently and quickly when nothing changed:
      {' '.join(setup_cmd.PACKAGES)}
   2. configures CMake (Release, Ninja) into the build directory if not configured yet
   3. builds (cmake --build -j<cores>); the full output goes to <build>/{setup_cmd.BUILD_LOG_NAME}
+  4. makes <build>/pyenv with the PyPI packages {' '.join(setup_cmd.PYTHON_PACKAGES)}
+--java also installs {' '.join(setup_cmd.JAVA_PACKAGES)}
+and configures again, so the build makes <build>/lcmtypes/fleet_types.jar for tools/fleet spy.
 The build directory is build/ (FLEET_BUILD_DIR overrides it). One line per step; a failure stops
 with its message and exit 1."""
 
@@ -207,9 +213,13 @@ def wants_help_only(argv, name, help_text):
 
 
 def cmd_setup(paths, argv):
-    if wants_help_only(argv, "setup", SETUP_HELP):
+    java = argv == ["--java"]
+    if argv and argv[0] in ("-h", "--help"):
+        print(SETUP_HELP)
         return 0
-    setup_cmd.run_setup(paths)
+    if argv and not java:
+        raise FleetError(f"setup takes only --java (got {' '.join(argv)})", EXIT_USAGE)
+    setup_cmd.run_setup(paths, java=java)
     return 0
 
 
@@ -260,6 +270,8 @@ COMMANDS = {
     "stress": stress_cmd.stress_command,
     "bench": bench_cmd.bench_command,
     "compare": compare_cmd.compare_command,
+    "export": export_cmd.export_command,
+    "spy": spy_cmd.spy_command,
 }
 
 

@@ -19,9 +19,14 @@ PACKAGES = [
 # dropped; the kernel caps it at net.core.rmem_max.
 RMEM_MAX_PATH = "/proc/sys/net/core/rmem_max"
 RMEM_WANTED = 16 * 1024 * 1024
-# PyPI: the LCM bindings of the Python agent example; PyYAML and matplotlib for `compare`.
-PYTHON_PACKAGES = ["lcm", "pyyaml", "matplotlib"]
-PYTHON_MODULES = ["lcm", "yaml", "matplotlib"]  # what each of them is imported as
+# `setup --java`: a JDK to build the Java message types (build/lcmtypes/fleet_types.jar), a JRE
+# with AWT for lcm-spy, LCM's jar and lcm-spy's chart library, and Xvfb + xwd for its test.
+JAVA_PACKAGES = ["default-jdk-headless", "default-jre", "liblcm-java", "libjchart2d-java", "xvfb",
+                 "x11-apps"]
+# PyPI: the LCM bindings of the Python agent example and `export`; PyYAML for `compare`;
+# matplotlib for the stress, bench and compare plots; mcap for `export --mcap`.
+PYTHON_PACKAGES = ["lcm", "pyyaml", "matplotlib", "mcap"]
+PYTHON_MODULES = ["lcm", "yaml", "matplotlib", "mcap"]  # what each of them is imported as
 BUILD_LOG_NAME = "fleet-build.log"
 _FAILURE_LINES = 80
 
@@ -68,10 +73,10 @@ def install_packages(missing):
         raise FleetError("packages still missing after apt-get install: " + " ".join(still))
 
 
-def ensure_packages():
-    missing = missing_packages(PACKAGES)
+def ensure_packages(packages=PACKAGES):
+    missing = missing_packages(packages)
     if not missing:
-        say(f"packages ok ({len(PACKAGES)} installed)")
+        say(f"packages ok ({len(packages)} installed)")
         return
     install_packages(missing)
     say("packages ok (installed " + " ".join(missing) + ")")
@@ -82,8 +87,9 @@ def is_configured(build_dir):
         (build_dir / "build.ninja").is_file() or (build_dir / "Makefile").is_file())
 
 
-def configure(root, build_dir):
-    if is_configured(build_dir):
+def configure(root, build_dir, again=False):
+    """cmake -S -B when not configured yet, or `again` (setup --java: CMake looks for Java)."""
+    if is_configured(build_dir) and not again:
         say(f"configure ok ({build_dir} already configured)")
         return
     command = ["cmake", "-S", str(root), "-B", str(build_dir)]
@@ -186,9 +192,9 @@ def ensure_python_env(build_dir):
     say(f"python ok ({env_dir})")
 
 
-def run_setup(paths):
-    ensure_packages()
+def run_setup(paths, java=False):
+    ensure_packages(PACKAGES + JAVA_PACKAGES if java else PACKAGES)
     ensure_receive_buffer()
-    configure(paths.root, paths.build_dir)
+    configure(paths.root, paths.build_dir, again=java)
     build(paths.build_dir)
     ensure_python_env(paths.build_dir)
