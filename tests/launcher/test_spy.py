@@ -78,12 +78,12 @@ class BadInput(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             cases = [(["--log", str(Path(tmp) / "none.lcmlog")], "not found"),
                      ([tmp, "--log", "x"], "not both"),
-                     (["--bogus"], "unrecognized arguments")]
-            if (BUILD / "lcmtypes" / spy_cmd.CLASSPATH_FILE).exists() and shutil.which("java"):
-                cases += [([str(Path(tmp) / "nowhere")], "neither a run directory"),
-                          ([tmp], "not a run directory"),
-                          (["memq://"], "in-process only"),
-                          ([BASE, "--lane", "left"], "--lane 'left'")]
+                     (["--bogus"], "unrecognized arguments"),
+                     ([str(Path(tmp) / "nowhere")], "neither a run directory"),
+                     ([tmp], "not a run directory"),
+                     (["memq://"], "in-process only"),
+                     ([BASE, "--lane", "left"], "--lane 'left'"),
+                     ([tmp, "--lanes", "2"], "--lanes goes with a URL")]
             for args, text in cases:
                 result = self.spy(*args, DISPLAY=":1")
                 self.assertEqual(result.returncode, 2, (args, result.stderr))

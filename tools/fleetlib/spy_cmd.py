@@ -151,6 +151,11 @@ def spy_command(paths, argv):
         raise FleetError("give a RUN_DIR/URL or --log, not both", EXIT_USAGE)
     if args.log and not Path(args.log).is_file():
         raise FleetError(f"log '{args.log}' not found", EXIT_USAGE)
+    if args.log:
+        url = lcm_util.fresh_lcm_url()
+        origin = f"log {args.log}"
+    else:
+        url, origin = resolve_url(paths, args)
     java = shutil.which("java")
     if not java:
         raise FleetError("java not found: run tools/fleet setup --java", EXIT_USAGE)
@@ -159,13 +164,10 @@ def spy_command(paths, argv):
         raise FleetError("no DISPLAY: lcm-spy is a window (ssh -X, or Xvfb for a headless run)",
                          EXIT_USAGE)
     if args.log:
-        url = lcm_util.fresh_lcm_url()
         commands = [("lcm-logplayer-gui", java_argv(java, cp, LOGPLAYER_CLASS,
                                                     f"--lcm-url={url}", str(Path(args.log)))),
                     ("lcm-spy", java_argv(java, cp, SPY_CLASS, f"--lcm-url={url}"))]
-        origin = f"log {args.log}"
     else:
-        url, origin = resolve_url(paths, args)
         commands = [("lcm-spy", java_argv(java, cp, SPY_CLASS, f"--lcm-url={url}"))]
     print(f"spy: {' and '.join(name for name, _ in commands)} on {url} ({origin}); close the "
           "window or Ctrl-C to stop", flush=True)
