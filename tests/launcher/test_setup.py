@@ -114,6 +114,20 @@ class SetupWithFakeTools(unittest.TestCase):
             "setup: python skipped (FLEET_SETUP_SKIP_PYTHON=1)"])
 
     @unittest.skipUnless(os.geteuid() == 0, "the install path without sudo needs root")
+    def test_setup_java_installs_the_java_packages_and_configures_again(self):
+        self.install_all_but()
+        self.assertEqual(self.fleet("setup").returncode, 0)
+        self.calls()
+        result = self.fleet("setup", "--java")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        from fleetlib.setup_cmd import JAVA_PACKAGES
+        calls = self.calls()
+        self.assertEqual(calls[:2], ["apt-get update",
+                                     "apt-get install -y " + " ".join(JAVA_PACKAGES)])
+        self.assertEqual(calls[2], f"cmake -S {FLEET.parent.parent} -B {self.build}")
+        self.assertEqual(calls[3], f"cmake --build {self.build} -j {os.cpu_count()}")
+
+    @unittest.skipUnless(os.geteuid() == 0, "the install path without sudo needs root")
     def test_failed_install_stops_before_cmake(self):
         self.install_all_but("ffmpeg")
         result = self.fleet("setup", FAKE_APT_FAIL="ffmpeg")
