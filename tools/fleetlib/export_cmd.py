@@ -23,7 +23,9 @@ SCHEMA_FILES = {scene.SCENE_UPDATE: "SceneUpdate.json",
 WORLD_CHANNEL = "FLEET_WORLD"
 # Channels whose messages carry the static boxes (scene.static_boxes), with their type's name in
 # the generated package: a FLEET_SCENE message with a body list is one more line here.
-STATIC_CHANNELS = {WORLD_CHANNEL: "world_state_t"}
+SCENE_CHANNEL = "FLEET_SCENE"
+# Where the statics come from: FLEET_SCENE (scene_t.statics); FLEET_WORLD held them in older logs.
+STATIC_CHANNELS = {SCENE_CHANNEL: "scene_t", WORLD_CHANNEL: "world_state_t"}
 
 DESCRIPTION = """\
 Converts an LCM log of a run (tools/fleet run writes DIR/run.lcmlog) into an MCAP file for

@@ -87,9 +87,12 @@ def _entity(utime_us, entity_id, frame_id=MAP_FRAME, **primitives):
 
 
 def static_boxes(message):
-    """The walls and static boxes of a message with a body list: today every FLEET_WORLD frame;
-    a FLEET_SCENE message (the static scene sent once) will give them the same way."""
-    return [b for b in getattr(message, "bodies", []) if b.kind == KIND_STATIC]
+    """The walls and static boxes of a FLEET_SCENE message (scene_t.statics), or of a FLEET_WORLD
+    frame of a log written before the scene was split out (its statics were in every frame)."""
+    bodies = getattr(message, "statics", None)
+    if bodies is None:
+        bodies = getattr(message, "bodies", [])
+    return [b for b in bodies if b.kind == KIND_STATIC]
 
 
 def static_key(boxes):
