@@ -47,7 +47,6 @@ lcm::LCM& LcmGroup::at(const std::string& url) {
 }
 
 int LcmGroup::handle_timeout(int timeout_ms) {
-  if (instances_.size() == 1) return instances_[0]->handleTimeout(timeout_ms);
   const int ready = poll(fds_.data(), fds_.size(), timeout_ms);
   if (ready <= 0) return ready;
   int handled = 0;

@@ -6,6 +6,14 @@
 //   port + 2 + (id % lanes)   FLEET_SENSORS_<id>, FLEET_COMMAND_<id>
 // so an agent hears only the control lane and its own robot's lane.
 // lanes = 0 keeps everything on the one URL.
+//
+// File descriptors: LCM 1.3.1's udpm provider waits in select(), which cannot
+// watch a descriptor >= FD_SETSIZE (1024; glibc aborts "bit out of range"), in
+// its receive thread and in lcm_handle_timeout. Descriptors are handed out
+// lowest first, so a process stays safe while it holds fewer than FD_SETSIZE.
+// The world and the logger hold one instance per lane: kMaxLanes keeps them
+// there; above kMaxLanes robots several robots share a lane (tools/fleet run
+// --lanes auto).
 #pragma once
 
 #include <memory>
@@ -17,6 +25,20 @@
 #include <lcm/lcm-cpp.hpp>
 
 namespace fleet::protocol {
+
+// Measured on LCM 1.3.1 (tests/protocol/lanes_test.cc): its notify pipe (2),
+// send socket, receive socket and receive thread's pipe (2).
+inline constexpr int kFdsPerUdpmInstance = 6;
+// The rest of a process: stdio, the log, the ready file, what libraries open.
+inline constexpr int kFdsReserved = 64;
+// Robot lanes the world and the logger may hold (control and world lanes
+// extra): (128 + 2) * 6 + 64 = 844 descriptors, under FD_SETSIZE with margin.
+inline constexpr int kMaxLanes = 128;
+
+// Descriptors the busiest process of a run (world, logger) holds with `lanes`.
+constexpr int busiest_process_fds(int lanes) {
+  return kFdsReserved + kFdsPerUdpmInstance * (lanes > 0 ? lanes + 2 : 1);
+}
 
 // The URL of lane `offset` (added to the port of a udpm URL); other providers
 // (memq, file) have no ports and get the base URL back.
@@ -40,7 +62,8 @@ class LcmGroup {
   // Opens (or reuses, for a URL already open) the instance for `url`.
   lcm::LCM& at(const std::string& url);
   // Waits up to timeout_ms for a message on any instance and handles every
-  // instance that has one; returns how many were handled, -1 on error.
+  // instance that has one; returns how many were handled, -1 on error. Always
+  // poll(), never lcm_handle_timeout's select().
   int handle_timeout(int timeout_ms);
 
  private:

@@ -11,6 +11,7 @@
 #include "common/cli.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
+#include "protocol/lanes.h"
 #include "protocol/lcm_connection.h"
 #include "sim/runner/world_process.h"
 #include "sim/scenario/moving_overrides.h"
@@ -61,8 +62,9 @@ void declare_flags(CLI::App& app, Flags& f) {
   app.add_option("--lanes", f.process.lanes,
                  "spread the robots' sensor and command channels over K more UDP ports after the URL's "
                  "(FLEET_WORLD on port+1), so an agent hears only its robot's traffic (0: everything on the "
-                 "one URL); each WELCOME names the robot's lane")
-      ->type_name("K")->check(fleet::common::within(0, 4096));
+                 "one URL; above K robots several share a lane); each WELCOME names the robot's lane; at most " +
+                     std::to_string(fleet::protocol::kMaxLanes) + ", which keeps every LCM descriptor under FD_SETSIZE")
+      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::kMaxLanes));
   app.add_option("--run-id", f.process.run_id, "run id every message carries (empty: random)")->type_name("ID");
   app.add_option("--controller", f.process.controller,
                  "controller the agents are told to run unless the scenario names one per robot")

@@ -1,5 +1,11 @@
 #include "protocol/lanes.h"
 
+#include <fcntl.h>
+#include <sys/select.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -39,6 +45,53 @@ TEST(LaneLayout, RobotsShareLanesModuloTheirCount) {
   ASSERT_EQ(all.size(), 5u);  // control, world, three robot lanes
   EXPECT_EQ(all.front(), base);
   EXPECT_EQ(all.back(), "udpm://239.255.76.67:7004?ttl=0");
+}
+
+bool fcntl_is_closed(int fd) { return fcntl(fd, F_GETFD) == -1; }
+
+// The process's open descriptors (those of /proc/self/fd, without the one
+// that reads the directory).
+std::vector<int> open_fds() {
+  std::vector<int> fds;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) {
+    fds.push_back(std::stoi(entry.path().filename().string()));
+  }
+  std::sort(fds.begin(), fds.end());
+  // The iterator's own descriptor is closed by now: keep only the live ones.
+  fds.erase(std::remove_if(fds.begin(), fds.end(), [](int fd) { return fcntl_is_closed(fd); }), fds.end());
+  return fds;
+}
+
+// A udpm URL of its own for this test process (ttl=0: never leaves the host).
+std::string private_url() {
+  return "udpm://239.255.76.67:" + std::to_string(20000 + getpid() % 7000) + "?ttl=0";
+}
+
+struct Sink {
+  void on(const lcm::ReceiveBuffer*, const std::string&) {}
+};
+
+TEST(LaneFds, OneSubscribedUdpmInstanceHoldsKFdsPerUdpmInstance) {
+  const size_t before = open_fds().size();
+  LcmGroup group;
+  Sink sink;
+  group.at(private_url()).subscribe(".*", &Sink::on, &sink);
+  EXPECT_EQ(open_fds().size() - before, static_cast<size_t>(kFdsPerUdpmInstance))
+      << "LCM's udpm provider changed: update kFdsPerUdpmInstance and kMaxLanes (protocol/lanes.h)";
+}
+
+TEST(LaneFds, TheWorldsAndTheLoggersInstancesAtTheMostLanesStayUnderFdSetsize) {
+  const size_t before = open_fds().size();
+  LcmGroup group;
+  Sink sink;
+  const LaneLayout layout{kMaxLanes};
+  for (const std::string& url : layout.all_urls(private_url())) group.at(url).subscribe(".*", &Sink::on, &sink);
+  const std::vector<int> fds = open_fds();
+  EXPECT_EQ(fds.size() - before, static_cast<size_t>(kFdsPerUdpmInstance * (kMaxLanes + 2)));
+  EXPECT_LT(fds.back(), FD_SETSIZE) << "LCM's select() would abort on descriptor " << fds.back();
+  EXPECT_LE(static_cast<int>(fds.size()), busiest_process_fds(kMaxLanes));
+  EXPECT_LT(busiest_process_fds(kMaxLanes), FD_SETSIZE);
+  EXPECT_EQ(group.handle_timeout(0), 0) << "nothing was sent";
 }
 
 }  // namespace

@@ -26,7 +26,8 @@ namespace {
 constexpr const char* kDescription = R"(Records every LCM message on URL into FILE (an LCM event log), losing none
 while the machine keeps up on average.)";
 
-constexpr const char* kFooter = R"(SIGINT / SIGTERM flush and close the log. Exit codes: 0 done, 1 I/O or LCM
+constexpr const char* kFooter = R"(SIGINT / SIGTERM flush and close the log. A write that fails (a full disk)
+ends the recording at once with one line "fleet-logger: FILE: CAUSE". Exit codes: 0 done, 1 I/O or LCM
 failure, 2 bad flags.)";
 
 // Every flag of fleet-logger; what has a default here holds it.
@@ -52,7 +53,7 @@ void declare_flags(CLI::App& app, Flags& f) {
   app.add_option("--lanes", f.lanes,
                  "also record the run's K robot lanes and its world lane (the ports after URL's; see fleet-sim "
                  "--lanes)")
-      ->type_name("K")->check(fleet::common::within(0, 4096));
+      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::kMaxLanes));
   app.add_option("--channel", f.channel, "only channels matching REGEX")->type_name("REGEX");
   app.add_option("--ready-file", f.ready_file, "create PATH once subscribed (a readiness handshake)")
       ->type_name("PATH");
@@ -70,7 +71,16 @@ struct Recorder {
   lcm_eventlog_t* log{};
   int64_t events{};
   bool run_end_seen{};
-  bool write_failed{};
+  int write_errno{};  // the cause of the first failed write or flush; 0 while none failed
+
+  bool write_failed() const { return write_errno != 0; }
+  void failed(int error) {
+    if (write_errno == 0) write_errno = error != 0 ? error : EIO;
+  }
+  // Flushes the file's buffer to the kernel; a full disk shows here at the latest.
+  void flush() {
+    if (!write_failed() && std::fflush(log->f) != 0) failed(errno);
+  }
 };
 
 void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
@@ -82,8 +92,9 @@ void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
   event.datalen = static_cast<int32_t>(buffer->data_size);
   event.channel = const_cast<char*>(channel);
   event.data = buffer->data;
+  if (recorder->write_failed()) return;
   if (lcm_eventlog_write_event(recorder->log, &event) != 0) {
-    recorder->write_failed = true;
+    recorder->failed(errno);
     return;
   }
   ++recorder->events;
@@ -161,7 +172,7 @@ int do_main(int argc, char** argv) {
   const int64_t idle_exit_us = static_cast<int64_t>(flags.idle_exit_s * 1e6);
   int64_t next_flush_us = fleet::common::monotonic_us() + flush_us;
   int64_t last_message_us = 0;
-  while (!fleet::common::stop_requested() && !recorder.write_failed) {
+  while (!fleet::common::stop_requested() && !recorder.write_failed()) {
     const int got = handle_timeout(recorder.run_end_seen ? 200 : 50);
     if (got == 0 && until_run_end && recorder.run_end_seen) break;  // quiet after the end
     if (got < 0) break;
@@ -172,17 +183,18 @@ int do_main(int argc, char** argv) {
       break;
     }
     if (fleet::common::monotonic_us() >= next_flush_us) {
-      std::fflush(recorder.log->f);
+      recorder.flush();
       next_flush_us = fleet::common::monotonic_us() + flush_us;
     }
   }
   // Take what is already queued before closing.
-  while (!recorder.write_failed && handle_timeout(0) > 0) {
+  while (!recorder.write_failed() && handle_timeout(0) > 0) {
   }
+  recorder.flush();
   for (lcm_t* lcm : lcms) lcm_destroy(lcm);
   lcm_eventlog_destroy(recorder.log);
-  if (recorder.write_failed) {
-    std::fprintf(stderr, "fleet-logger: writing %s failed: %s\n", path.c_str(), std::strerror(errno));
+  if (recorder.write_failed()) {
+    std::fprintf(stderr, "fleet-logger: %s: %s\n", path.c_str(), std::strerror(recorder.write_errno));
     return 1;
   }
   return 0;
