@@ -26,6 +26,7 @@
 #include "protocol/wire_codes.h"
 #include "sim/runner/command_check.h"
 #include "sim/runner/run_summary.h"
+#include "sim/runner/summary_file.h"
 #include "sim/scenario/seeded_random.h"
 #include "sim/world/neighbour_sensor.h"
 #include "sim/world/protocol_kinds.h"
@@ -471,16 +472,7 @@ class WorldProcess {
     facts.tick_latency_ms = latency_percentiles(exchange_ms_);
     facts.peak_rss_mb = common::peak_rss_mb();
     facts.rejected = rejected_;
-    const std::string tmp = options_.summary_path + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << summary_json(facts, metrics_);
-      if (!out) {
-        std::fprintf(stderr, "fleet-sim: cannot write %s\n", tmp.c_str());
-        return;
-      }
-    }
-    std::rename(tmp.c_str(), options_.summary_path.c_str());  // readers never see half a file
+    save_summary(options_.summary_path, summary_json(facts, metrics_), stdout, stderr);  // on stdout if not on disk
   }
 
   // ---- publishing ------------------------------------------------------------------------------
