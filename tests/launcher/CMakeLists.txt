@@ -3,8 +3,8 @@
 # (test_real_run) uses this build tree's executables and skips while they are not built.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-foreach(module test_cli test_units test_setup test_run test_stress test_real_run test_bench
-               test_compare)
+foreach(module test_cli test_units test_setup test_run test_stress test_real_run test_bench test_limits
+               test_compare test_real_faults)
   add_test(NAME launcher_${module}
            COMMAND ${Python3_EXECUTABLE} ${module}.py -v
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,9 +1,15 @@
 """`tools/fleet run`: validate, start logger + world + agents, watch, tear down, report.
 
-Pipeline: fleet-sim --check -> fleet-logger (ready file) -> fleet-sim + fleet-agent x N (own
-process groups, logs in DIR/logs) -> status line -> world exits -> agents exit on its STOP -> the
-logger exits once the run's end is logged -> fleet-logcheck verdict into summary.json -> result
-table from DIR/summary.json -> optional fleet-render.
+Pipeline: fleet-sim --check -> lanes, RLIMIT_NOFILE and a writable DIR (else exit 2, nothing
+started) -> fleet-logger (ready file) -> fleet-sim + fleet-agent x N (own process groups, logs in
+DIR/logs) -> status line -> world exits -> agents exit on its STOP -> the logger exits once the
+run's end is logged -> fleet-logcheck verdict into summary.json -> result table -> optional
+fleet-render.
+
+The world's and the logger's output come through pipes (the launcher copies them to DIR/logs), so
+their last words reach the screen even when DIR's disk is full. A logger that dies stops the run at
+once. The summary is the world's summary.json, or the `summary {...}` line it prints when it cannot
+write one; the launcher stores it in DIR or, failing that, in a fallback file it names.
 
 The recorder is fleet-logger, not lcm-logger: lcm-logger 1.3.1 keeps LCM's default queue of 30
 messages and drops messages when a lockstep world bursts (docs/reliability.md).
@@ -11,8 +17,6 @@ messages and drops messages when a lockstep world bursts (docs/reliability.md).
 
 import collections
 import json
-import os
-import selectors
 import shlex
 import shutil
 import signal
@@ -23,9 +27,12 @@ from datetime import datetime
 from pathlib import Path
 
 from . import lcm_util
+from .child_output import ChildOutput, OutputPump
 from .display import StatusLine
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
+from .fd_limit import busiest_process_fds, ensure_fd_limit, lanes_for
 from .procs import Supervisor, signal_name
+from .run_outputs import check_writable, fallback_summary_path, store_summary
 from .summary import format_summary, load_summary
 
 LOGGER_READY_TIMEOUT_S = 10.0
@@ -36,7 +43,7 @@ STOP_GRACE_S = 5.0  # per SIGINT step of a teardown
 DEFAULT_MAX_TIME_S = 600.0  # when neither --max-time nor fleet-sim --check tells
 CHECK_TIMEOUT_S = 120.0
 _POLL_S = 0.1
-_NOTEWORTHY = ("error", "warn", "abort", "lost", "refuse", "fail")
+_NOTEWORTHY = ("error", "warn", "abort", "lost", "refuse", "fail", "cannot")
 
 
 def say(message, stream=None):
@@ -51,17 +58,6 @@ def parse_check_output(text):
         if sep:
             info[key] = value
     return info
-
-
-AUTO_LANES_ABOVE = 4  # robots: with more, each robot gets a UDP port of its own
-
-
-def lanes_for(lanes, robots):
-    """--lanes K, or auto: one lane per robot above AUTO_LANES_ABOVE robots (the remedy for the
-    N^2 cost of every process receiving every robot's packets on one port)."""
-    if lanes == "auto":
-        return robots if robots > AUTO_LANES_ABOVE else 0
-    return int(lanes)
 
 
 def scenario_overrides(args):
@@ -121,18 +117,23 @@ def default_out_dir(runs_dir, scenario_name, now=None):
 
 
 def prepare_out_dir(out_dir):
-    """Creates DIR and DIR/logs; removes outputs of an earlier run there so none is mistaken for
-    this run's."""
+    """Creates DIR and DIR/logs, checks both take files, and removes outputs of an earlier run
+    there so none is mistaken for this run's. Raises FleetError (exit 2) naming the cause."""
     try:
         (out_dir / "logs").mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise FleetError(f"cannot create output directory {out_dir}: {error.strerror}",
-                         EXIT_USAGE) from None
+        raise FleetError(f"cannot create output directory {error.filename or out_dir}: "
+                         f"{error.strerror}", EXIT_USAGE) from None
+    check_writable(out_dir)
+    check_writable(out_dir / "logs")
     for name in ("summary.json", "run.lcmlog", "video.mp4", "paths.png"):
         try:
             (out_dir / name).unlink()
         except FileNotFoundError:
             pass
+        except OSError as error:
+            raise FleetError(f"cannot remove {out_dir / name}: {error.strerror}",
+                             EXIT_USAGE) from None
 
 
 def validate_args(args):
@@ -181,9 +182,9 @@ class Run:
         self.lanes = 0
         self.sim = None
         self.agents = []
-        self.sim_buffer = b""
-        self.sim_log = None
-        self.selector = None
+        self.pump = OutputPump()  # the world's and the logger's output
+        self.outputs = {}  # child name -> ChildOutput
+        self.world_summary = None  # the summary the world printed when it could not write it
 
     # Signals -------------------------------------------------------------------------------
 
@@ -215,21 +216,29 @@ class Run:
         nice = shutil.which("nice")
         if nice:
             argv = [nice, "-n", str(LOGGER_NICENESS)] + argv
-        self.logger = self.sup.start("logger", argv, logs_dir / "logger.log")
+        self.logger = self.sup.start("logger", argv, stdout_pipe=True)
+        self.watch_output(self.logger, logs_dir / "logger.log")
         self.wait_logger_ready(url, ready)
+
+    def watch_output(self, child, log_path, on_line=None):
+        child.log_path = log_path
+        output = ChildOutput(child, log_path, on_line)
+        self.outputs[child.name] = output
+        self.pump.add(output)
 
     def wait_logger_ready(self, url, ready):
         """Handshake: fleet-logger creates the ready file once it is subscribed."""
         deadline = time.monotonic() + LOGGER_READY_TIMEOUT_S
         while not self.stopping() and not ready.exists():
             if not self.logger.running():
-                last = " | ".join(tail(self.logger.log_path, 2))
+                self.pump.drain(1.0, [self.outputs["logger"]])
+                last = " | ".join(self.last_lines(self.logger, 2))
                 raise FleetError(f"fleet-logger exited ({self.logger.describe()}): {last}")
             if time.monotonic() > deadline:
                 raise FleetError(f"fleet-logger did not subscribe on {url} within "
                                  f"{LOGGER_READY_TIMEOUT_S:.0f} s (is multicast routed? "
                                  f"see {self.logger.log_path})")
-            time.sleep(0.02)
+            self.pump.pump(0.02)
 
     def sim_argv(self, sim_exe, scenario_file, robots, summary_path):
         args = self.args
@@ -259,12 +268,8 @@ class Run:
         return argv
 
     def start_sim(self, argv, logs_dir):
-        self.sim_log = open(logs_dir / "sim.log", "wb")
         self.sim = self.sup.start("sim", argv, stdout_pipe=True)
-        self.sim.log_path = logs_dir / "sim.log"
-        os.set_blocking(self.sim.popen.stdout.fileno(), False)
-        self.selector = selectors.DefaultSelector()
-        self.selector.register(self.sim.popen.stdout, selectors.EVENT_READ)
+        self.watch_output(self.sim, logs_dir / "sim.log", self._sim_line)
 
     def start_agents(self, agent_exe, ids, logs_dir, with_run_id):
         for robot_id in ids:
@@ -274,45 +279,24 @@ class Run:
 
     # The world's output --------------------------------------------------------------------
 
-    def pump_sim_output(self, timeout_s):
-        """Reads what the world printed: to sim.log, status lines to the live line. Returns
-        False at end of output."""
-        if self.sim is None or self.sim.popen.stdout.closed:
-            time.sleep(timeout_s)
-            return False
-        if not self.selector.select(timeout_s):
-            return True
-        try:
-            chunk = os.read(self.sim.popen.stdout.fileno(), 65536)
-        except BlockingIOError:
-            return True
-        if not chunk:
-            self._sim_line(self.sim_buffer)
-            self.sim_buffer = b""
-            self.selector.unregister(self.sim.popen.stdout)
-            self.sim.popen.stdout.close()
-            self.sim_log.close()
-            return False
-        self.sim_log.write(chunk)
-        self.sim_log.flush()
-        *lines, self.sim_buffer = (self.sim_buffer + chunk).split(b"\n")
-        for line in lines:
-            self._sim_line(line)
-        return True
-
-    def _sim_line(self, raw):
-        line = raw.decode("utf-8", errors="replace").strip()
-        if not line:
-            return
+    def _sim_line(self, line):
+        """A line the world printed: status lines to the live line, its summary (printed when
+        it could not write summary.json) kept, noteworthy lines on screen."""
         if line.startswith("status "):
             self.status.update("run: " + line[len("status "):])
+        elif line.startswith("summary {"):
+            try:
+                self.world_summary = json.loads(line[len("summary "):])
+            except ValueError:
+                self.status.message("run: the world's summary line is not JSON")
+            return False  # too long for a log tail on screen
         elif any(word in line.lower() for word in _NOTEWORTHY):
             self.status.message("sim: " + line)
+        return True
 
     def drain_sim_output(self, timeout_s=2.0):
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline and self.pump_sim_output(0.05):
-            pass
+        if "sim" in self.outputs:
+            self.pump.drain(timeout_s, [self.outputs["sim"]])
 
     # Watching ------------------------------------------------------------------------------
 
@@ -321,7 +305,7 @@ class Run:
         deadline. Returns why it stopped: 'done', 'signal', 'crash' or 'timeout'."""
         helpers = self.agents + ([self.logger] if self.logger else [])
         while True:
-            self.pump_sim_output(_POLL_S)
+            self.pump.pump(_POLL_S)
             if self.stopping():
                 return "signal"
             if self.sim is not None and not self.sim.running():
@@ -332,26 +316,38 @@ class Run:
             crashed = [c for c in helpers if not c.running() and c.returncode != 0]
             if crashed:
                 for child in crashed:
-                    self.failures.append(f"{child.name} died early ({child.describe()})")
+                    if child.name in self.outputs:
+                        self.pump.drain(1.0, [self.outputs[child.name]])
+                    last = self.last_lines(child, 1)
+                    cause = f": {last[0]}" if last else ""
+                    self.failures.append(f"{child.name} died early ({child.describe()}){cause}")
                     self.reported.add(child.name)
-                    self.status.message(f"run: {child.name} died early ({child.describe()})")
+                    self.status.message(f"run: {child.name} died early ({child.describe()}){cause}")
                     self.show_log_tail(child)
                 return "crash"
             if time.monotonic() > deadline:
                 self.failures.append(f"overall timeout ({self.timeout_s:.0f} s wall clock)")
                 return "timeout"
 
+    def last_lines(self, child, count=5):
+        """The last lines a child printed: from its pipe when the launcher reads it (they are
+        there even when its log file could not be written), else from its log file."""
+        output = self.outputs.get(child.name)
+        if output is not None:
+            return list(output.recent)[-count:]
+        return tail(child.log_path, count) if child.log_path else []
+
     def show_log_tail(self, child, count=5):
         """The last lines of a child's log, so the reason of a failure is on screen."""
         if child.log_path is None:  # its output went to the terminal
             return
-        for line in tail(child.log_path, count):
+        for line in self.last_lines(child, count):
             self.status.message(f"  {child.log_path.name}: {line}")
 
     def shut_down(self, reason):
         """Ordinary end: agents leave by themselves, then the logger stops. Otherwise the
         world is stopped first so it can still write an aborted summary."""
-        if self.sim is not None:
+        if reason == "done":  # a world still running is stopped at once, its output read after
             self.drain_sim_output()
         self.status.finish()
         aborted = lambda: self.abort  # noqa: E731 (a second signal skips to SIGKILL)
@@ -369,8 +365,7 @@ class Run:
             order = [[self.sim] if self.sim else [], self.agents,
                      [self.logger] if self.logger else []]
         self.sup.teardown(order, STOP_GRACE_S, aborted)
-        if self.sim is not None:
-            self.drain_sim_output(0.5)
+        self.pump.drain(1.0)  # every child has exited: the rest of their output
 
     def world_sent_stop(self):
         """The world ended through its own shutdown (completed or aborted), which tells the
@@ -413,35 +408,50 @@ class Run:
         logger = self.logger
         if logger is not None and reason == "done":
             if logger.exited_by_itself() and logger.returncode != 0:
-                self.failures.append(f"logger failed ({logger.describe()})")
+                last = self.last_lines(logger, 1)
+                cause = f": {last[0]}" if last else ""
+                self.failures.append(f"logger failed ({logger.describe()}){cause}")
             elif logger.sent and logger.sent != ["SIGINT"]:
                 self.failures.append(f"logger did not stop on SIGINT ({logger.describe()})")
 
-    def check_log(self, out_dir):
-        """fleet-logcheck's verdict on the log (one FLEET_WORLD per tick, the run's end
-        logged), stored in summary.json as log_check; a gap is a warning on screen."""
+    def collect_summary(self, out_dir):
+        """The run's summary: DIR/summary.json, or the one the world printed when it could not
+        write it, with fleet-logcheck's verdict as log_check; stored in DIR, else in a fallback
+        file named in a warning. Raises ValueError when the world left none."""
         summary_path = out_dir / "summary.json"
-        log_path = out_dir / "run.lcmlog"
-        if not summary_path.exists() or not log_path.exists():
-            return
+        try:
+            summary = load_summary(summary_path)
+        except ValueError:
+            if self.world_summary is None:
+                raise
+            summary = self.world_summary
+        verdict = self.check_log(out_dir / "run.lcmlog")
+        if verdict is not None:
+            summary["log_check"] = verdict
+        _, note = store_summary(summary, summary_path, fallback_summary_path(self.run_id))
+        if note:
+            self.warnings.append(note)
+        return summary
+
+    def check_log(self, log_path):
+        """fleet-logcheck's verdict on the log (one FLEET_WORLD per tick, the run's end
+        logged), or None; a gap is a warning on screen."""
+        if not log_path.exists():
+            return None
         exe = self.paths.require(self.paths.logcheck_exe)
         result = subprocess.run([exe, "--json", str(log_path)], stdin=subprocess.DEVNULL,
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                                 check=False, timeout=300)
         try:
             verdict = json.loads(result.stdout)
-            summary = json.loads(summary_path.read_text())
         except ValueError:
             self.warnings.append(f"log check failed: {result.stderr.strip()[:200]}")
-            return
-        summary["log_check"] = verdict
-        tmp = summary_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(summary, indent=2) + "\n")
-        tmp.replace(summary_path)
+            return None
         if not verdict.get("continuous") or not verdict.get("run_end_seen"):
             self.warnings.append(f"the log is incomplete: {verdict.get('world_frames')} FLEET_WORLD "
                                  f"frames, {verdict.get('missing_ticks')} ticks missing, run end "
                                  f"{'logged' if verdict.get('run_end_seen') else 'missing'}")
+        return verdict
 
     def process_line(self):
         """'processes: sim exit 0, 8 agents exit 0, logger exit 0 after SIGINT'; agents that
@@ -511,6 +521,9 @@ def run_command(paths, args):
     if bad:
         raise FleetError(f"--external {bad[0]}: robot ids are 0..{robots - 1}", EXIT_USAGE)
 
+    lanes = lanes_for(getattr(args, "lanes", "auto"), robots)
+    # The world and the logger hold one LCM instance per lane; agents two.
+    ensure_fd_limit(busiest_process_fds(0 if args.agents_only else lanes), lanes)
     scenario_name = scenario_file.stem
     out_dir = Path(args.out).resolve() if args.out else default_out_dir(paths.runs_dir,
                                                                          scenario_name)
@@ -520,7 +533,7 @@ def run_command(paths, args):
     run = Run(paths, args)
     run.url = args.lcm_url or lcm_util.fresh_lcm_url()
     run.run_id = args.run_id or lcm_util.new_run_id()
-    run.lanes = lanes_for(getattr(args, "lanes", "auto"), robots)
+    run.lanes = lanes
     max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
     run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
     agent_ids = [] if args.world_only else [i for i in range(robots) if i not in external]
@@ -551,9 +564,8 @@ def run_command(paths, args):
     run.judge(reason)
 
     if not args.agents_only:
-        run.check_log(out_dir)
         try:
-            for line in format_summary(load_summary(out_dir / "summary.json")):
+            for line in format_summary(run.collect_summary(out_dir)):
                 print(line)
         except ValueError as error:
             say(str(error))
