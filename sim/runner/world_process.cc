@@ -130,6 +130,7 @@ class WorldProcess {
     if (!wait_for_agents()) return finish("aborted");
     publish_control(fleet::run_control_t::START, -1, 0, "");
     wall_start_us_ = common::monotonic_us();
+    for (AgentSlot& agent : agents_) agent.last_heard_us = wall_start_us_;  // silence counts from the start, not the hello
     const int64_t max_ticks = static_cast<int64_t>(std::ceil(scenario_.stepping.max_time_s / world_.dt_s() - 1e-9));
     for (tick_ = 0; tick_ < max_ticks; ++tick_) {
       if (common::stop_requested()) {
