@@ -107,5 +107,29 @@ TEST(Limits, ALoggerOnAFullDiskNamesThePathAndTheCauseAndExits1) {
   EXPECT_EQ(read_file(dir + "/logger.log"), "fleet-logger: /dev/full: No space left on device\n");
 }
 
+// A big fleet takes seconds to start: the first agents wait long for the last
+// hello. Their silence counts from the run's start, so a first tick they are
+// slow to answer is a missed deadline, not a lost agent.
+TEST(Limits, AnAgentThatJoinedLongBeforeTheStartIsNotLostAtTheFirstTick) {
+  RunSpec spec{test_scenario("two_lanes")};
+  spec.skip_agents = {1};
+  spec.sim_args = {"--lost-timeout", "2", "--deadline-ms", "50", "--max-time", "2"};
+  FleetRun run("early_joiner", spec);
+  run.start();
+  ASSERT_TRUE(wait_for_text(run.dir() + "/logs/agent-0.log", "joined", 20.0));
+  run.agent(0).signal_group(SIGSTOP);  // joined, then silent past the lost timeout
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  Child late(run.agent_command(1), run.dir() + "/logs/agent-1.log");
+  ASSERT_TRUE(wait_for_text(run.dir() + "/logs/agent-1.log", "joined", 20.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // past the first deadlines
+  run.agent(0).signal_group(SIGCONT);  // it answers late, within the lost timeout since the start
+  ASSERT_EQ(run.finish(), 0);
+  EXPECT_EQ(late.wait_for(10.0).value_or(-1), 0);
+  const auto summary = run.summary();
+  EXPECT_NE(summary["robots"][0]["status"], "lost") << summary.dump(2);
+  EXPECT_GT(summary["robots"][0]["missed_deadlines"].get<int>(), 0) << "it was slow at the first ticks";
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
 }  // namespace
 }  // namespace fleet::testing
