@@ -6,6 +6,7 @@ import sys
 
 from . import bench_cmd, compare_cmd, render_cmd, run_cmd, scenarios_cmd, setup_cmd, stress_cmd
 from .errors import EXIT_USAGE, FleetError
+from .fd_limit import MAX_LANES
 from .paths import Paths
 
 # The scenario and flags of `tools/fleet demo` (README: the thesis arena, 4 robots, moving
@@ -128,9 +129,10 @@ def _lanes(text):
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected auto or a number 0..4096, got '{text}'") from None
-    if not 0 <= value <= 4096:
-        raise argparse.ArgumentTypeError(f"expected auto or a number 0..4096, got '{text}'")
+        raise argparse.ArgumentTypeError(f"expected auto or a number 0..{MAX_LANES}, got '{text}'") from None
+    if not 0 <= value <= MAX_LANES:
+        raise argparse.ArgumentTypeError(f"expected auto or a number 0..{MAX_LANES}, got '{text}' "
+                                         "(more lanes would take LCM past 1024 file descriptors)")
     return value
 
 
@@ -176,7 +178,8 @@ def make_run_parser():
                         help="LCM URL (default: a fresh udpm://239.255.76.67:PORT?ttl=0 per run)")
     parser.add_argument("--lanes", type=_lanes, default="auto", metavar="K|auto",
                         help="spread the robots' traffic over K more UDP ports so each agent hears "
-                             "only its own robot (auto: one per robot above 4 robots, else 0)")
+                             "only its own robot (auto: one per robot above 4 robots, else 0; above "
+                             f"{MAX_LANES} robots several share a lane; at most {MAX_LANES})")
     parser.add_argument("--external", type=_non_negative_int, action="append", default=[],
                         metavar="ID", help="do not start the agent of robot ID (you start it; "
                                            "the command is printed); repeatable")
