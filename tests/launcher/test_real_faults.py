@@ -21,7 +21,8 @@ from fleetlib import fd_limit
 BUILD = Path(os.environ.get("FLEET_TEST_BUILD_DIR") or ROOT / "build")
 SIM = BUILD / "sim" / "fleet-sim"
 LOGGER = BUILD / "tools" / "logger" / "fleet-logger"
-NEEDED = [SIM, BUILD / "agent" / "fleet-agent", LOGGER, BUILD / "tools" / "logcheck" / "fleet-logcheck"]
+NEEDED = [SIM, BUILD / "agent" / "fleet-agent", LOGGER,
+          BUILD / "tools" / "logcheck" / "fleet-logcheck"]
 FULL_RUN_TICKS = 3600  # thesis_arena_fleet --max-time 60 at 60 Hz
 
 
@@ -98,7 +99,8 @@ class RealFaults(unittest.TestCase):
         summary = json.loads(fallback.read_text())
         self.assertEqual(summary["outcome"], "aborted")
         self.assertEqual(len(summary["robots"]), 8)
-        self.assertLess(summary["ticks"], FULL_RUN_TICKS / 2, "the run went on after the logger died")
+        self.assertLess(summary["ticks"], FULL_RUN_TICKS / 2,
+                        "the run went on after the logger died")
         self.assertIn("log_check", summary)
         self.assertIn("outcome aborted", result.stdout, "the result table is printed")
         self.assertFalse((out / "summary.json.tmp").exists(), "an empty temporary summary is left")
@@ -116,8 +118,8 @@ class RealFaults(unittest.TestCase):
         (point / "logs").mkdir()
         subprocess.run(["mount", "-o", "remount,ro", str(point)], check=True)
         result = self.fleet("run", "empty", "--out", str(point))
-        self.assert_refused_before_start(result, point, f"output directory {point} is not writable: "
-                                         "Read-only file system")
+        self.assert_refused_before_start(
+            result, point, f"output directory {point} is not writable: Read-only file system")
 
     def test_an_out_under_a_regular_file_is_refused_before_anything_starts(self):
         (self.tmp / "plain").write_text("a file, not a directory")
@@ -148,9 +150,10 @@ class RealFaults(unittest.TestCase):
         scenario = ROOT / "scenarios" / "empty.yaml"
         cap = str(fd_limit.MAX_LANES)
         above = str(fd_limit.MAX_LANES + 1)
-        run = lambda *argv: subprocess.run([str(a) for a in argv], stdin=subprocess.DEVNULL,  # noqa: E731
-                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                           text=True, timeout=60, check=False)
+        def run(*argv):
+            return subprocess.run([str(a) for a in argv], stdin=subprocess.DEVNULL,
+                                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                  timeout=60, check=False)
         self.assertEqual(run(SIM, "--scenario", scenario, "--lanes", cap, "--check").returncode, 0)
         refused = run(SIM, "--scenario", scenario, "--lanes", above, "--check")
         self.assertEqual(refused.returncode, 2, refused.stderr)

@@ -14,7 +14,7 @@ class ChildOutput:
     def __init__(self, child, log_path, on_line=None, keep=5):
         self.child = child
         self.log_path = log_path
-        self.on_line = on_line  # called with each line (str); returning False keeps it out of recent
+        self.on_line = on_line  # called with each line; returning False keeps it out of recent
         self.recent = collections.deque(maxlen=keep)
         self.log_error = None  # the first OSError writing log_path
         self.buffer = b""

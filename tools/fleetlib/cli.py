@@ -129,7 +129,8 @@ def _lanes(text):
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected auto or a number 0..{MAX_LANES}, got '{text}'") from None
+        raise argparse.ArgumentTypeError(
+            f"expected auto or a number 0..{MAX_LANES}, got '{text}'") from None
     if not 0 <= value <= MAX_LANES:
         raise argparse.ArgumentTypeError(f"expected auto or a number 0..{MAX_LANES}, got '{text}' "
                                          "(more lanes would take LCM past 1024 file descriptors)")

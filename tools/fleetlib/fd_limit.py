@@ -64,7 +64,7 @@ def ensure_fd_limit(needed, lanes, rlimit=resource):
     if soft != rlimit.RLIM_INFINITY and soft < needed:
         fitting = [k for k in (most_lanes_within(soft), 0) if busiest_process_fds(k) <= soft]
         hint = f" or use --lanes {fitting[0]}" if fitting and fitting[0] < lanes else ""
-        raise FleetError(f"the open-file limit (RLIMIT_NOFILE) is {soft} (hard {hard}) but the world "
-                         f"and the logger need {needed} descriptors with {lanes} lane(s): raise it "
-                         f"(ulimit -n {needed}){hint}", EXIT_USAGE)
+        raise FleetError(f"the open-file limit (RLIMIT_NOFILE) is {soft} (hard {hard}) but the "
+                         f"world and the logger need {needed} descriptors with {lanes} lane(s): "
+                         f"raise it (ulimit -n {needed}){hint}", EXIT_USAGE)
     return soft
