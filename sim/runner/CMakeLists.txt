@@ -7,7 +7,7 @@ target_link_libraries(fleet_run_core PUBLIC fleet_world fleet_protocol fleet_lcm
 fleet_warnings(fleet_run_core)
 
 # fleet-sim's process side: the LCM bus, the wall clock, stdout and summary.json.
-add_library(fleet_runner STATIC lcm_run_bus.cc world_process.cc)
+add_library(fleet_runner STATIC lcm_run_bus.cc summary_file.cc world_process.cc)
 fleet_part_include(fleet_runner sim)
 target_link_libraries(fleet_runner PUBLIC fleet_run_core fleet_protocol fleet_common fleet_lcmtypes)
 fleet_warnings(fleet_runner)

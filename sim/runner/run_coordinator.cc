@@ -94,6 +94,9 @@ int RunCoordinator::run() {
   if (!wait_for_agents()) return finish("aborted");
   publish_control(fleet::run_control_t::START, -1, 0, "");
   wall_start_us_ = clock_.now_us();
+  // An agent's silence counts from the start, not from its hello: the first agents
+  // may have waited seconds for the last one (200 agents: 122 were lost at tick 0).
+  for (AgentSlot& agent : agents_) agent.last_heard_us = wall_start_us_;
   const int64_t max_ticks = static_cast<int64_t>(std::ceil(scenario_.stepping.max_time_s / loop_.world().dt_s() - 1e-9));
   for (tick_ = 0; tick_ < max_ticks; ++tick_) {
     if (tick_ % kSceneEveryTicks == 0) publish_scene();  // for late listeners, deterministic in ticks

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <random>
 
 #include "common/process_stats.h"
@@ -11,6 +10,7 @@
 #include "common/wall_clock.h"
 #include "sim/runner/lcm_run_bus.h"
 #include "sim/runner/run_summary.h"
+#include "sim/runner/summary_file.h"
 
 namespace fleet::sim {
 namespace {
@@ -30,20 +30,6 @@ class StdConsole : public RunConsole {
   void warn(const std::string& line) override { std::fprintf(stderr, "%s\n", line.c_str()); }
 };
 
-void write_summary(const std::string& path, const RunFacts& facts, const std::vector<RobotMetrics>& metrics) {
-  if (path.empty()) return;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << summary_json(facts, metrics);
-    if (!out) {
-      std::fprintf(stderr, "fleet-sim: cannot write %s\n", tmp.c_str());
-      return;
-    }
-  }
-  std::rename(tmp.c_str(), path.c_str());  // readers never see half a file
-}
-
 }  // namespace
 
 std::string random_run_id() {
@@ -62,7 +48,9 @@ int run_with_bus(const Scenario& scenario, const ProcessOptions& options, RunBus
   const int code = coordinator.run();
   RunFacts facts = coordinator.facts();
   facts.peak_rss_mb = common::peak_rss_mb();
-  write_summary(options.summary_path, facts, coordinator.metrics());
+  if (!options.summary_path.empty()) {  // on stdout when not on disk (summary_file.h)
+    save_summary(options.summary_path, summary_json(facts, coordinator.metrics()), stdout, stderr);
+  }
   console.say(coordinator.ended_line());
   return code;
 }
