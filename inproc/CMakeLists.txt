@@ -1,6 +1,7 @@
 # fleet-sim --inproc: the agents' code called inside the world process.
-# inproc_bus is pure (the bus interface and RobotAgent); inproc_run adds LCM.
-add_library(fleet_inproc STATIC inproc_bus.cc inproc_run.cc)
+# inproc_bus and replay_bus are pure (the bus interface and RobotAgent); inproc_run adds LCM,
+# replay_log reads a recorded run (tools/fleet resim).
+add_library(fleet_inproc STATIC inproc_bus.cc inproc_run.cc replay_bus.cc replay_log.cc)
 fleet_part_include(fleet_inproc inproc)
-target_link_libraries(fleet_inproc PUBLIC fleet_runner fleet_robot_agent)
+target_link_libraries(fleet_inproc PUBLIC fleet_runner fleet_robot_agent PRIVATE fleet_logreader)
 fleet_warnings(fleet_inproc)

@@ -47,6 +47,9 @@ struct Flags {
   std::optional<std::string> moving_kind;
   int64_t ticks{600};
   bool inproc{false};
+  std::string replay;
+  int64_t takeover_tick{-1};
+  std::vector<int> takeover_robots;
   std::optional<std::string> agent_controller;
   std::vector<std::string> params;
   fleet::sim::ProcessOptions process;
@@ -114,7 +117,16 @@ void declare_flags(CLI::App& app, Flags& f) {
   app.add_option("--agent-controller", f.agent_controller,
                  "--inproc: every robot's controller, as fleet-agent --controller (default: the scenario's)")
       ->type_name("NAME");
-  app.add_option("--param", f.params, "--inproc: a controller parameter, as fleet-agent --param (repeatable)")
+  app.add_option("--replay", f.replay,
+                 "re-simulate: the agents are LOG's recorded commands (tools/fleet resim; same scenario, flags "
+                 "and --run-id as the recorded run)")
+      ->type_name("LOG");
+  app.add_option("--takeover-tick", f.takeover_tick,
+                 "--replay: from tick K the --takeover-robot robots are driven by live in-process agents")
+      ->type_name("K")->check(fleet::common::at_least(0));
+  app.add_option("--takeover-robot", f.takeover_robots, "--replay: a robot taken over at --takeover-tick (repeatable)")
+      ->type_name("ID")->check(fleet::common::at_least(0))->allow_extra_args(false);
+  app.add_option("--param", f.params, "--inproc / --takeover-robot: a controller parameter, as fleet-agent --param (repeatable)")
       ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)->check(fleet::common::name_value());
 }
 
@@ -218,17 +230,35 @@ int do_main(int argc, char** argv) {
   options.lockstep = flags.mode == "lockstep";
   record_how_it_was_made(flags, options);
   fleet::common::install_stop_handlers();
-  if (flags.inproc) {
-    fleet::inproc::InprocAgents agents;
-    agents.controller = flags.agent_controller;
-    for (const std::string& text : flags.params) {
-      const auto [name, value] = fleet::common::parse_name_value(text);
-      agents.params.insert_or_assign(name, value);
-    }
-    return fleet::inproc::run_inproc(scenario, options, agents);
+  fleet::inproc::InprocAgents agents;
+  agents.controller = flags.agent_controller;
+  for (const std::string& text : flags.params) {
+    const auto [name, value] = fleet::common::parse_name_value(text);
+    agents.params.insert_or_assign(name, value);
   }
+  if (!flags.replay.empty()) {
+    if (flags.inproc) throw fleet::common::FlagError("--replay and --inproc exclude each other");
+    if ((flags.takeover_tick >= 0) != !flags.takeover_robots.empty()) {
+      throw fleet::common::FlagError("--takeover-tick and --takeover-robot go together");
+    }
+    if (flags.takeover_tick >= 0 && flags.takeover_tick * scenario.stepping.dt_s >= scenario.stepping.max_time_s) {
+      throw fleet::common::FlagError("--takeover-tick " + std::to_string(flags.takeover_tick) +
+                                     " is past the run's end (max time " +
+                                     fleet::common::exact_text(scenario.stepping.max_time_s) + " s)");
+    }
+    fleet::inproc::Takeover takeover;
+    takeover.from_tick = flags.takeover_tick;
+    takeover.robots.insert(flags.takeover_robots.begin(), flags.takeover_robots.end());
+    takeover.agents = agents;
+    return fleet::inproc::run_replay(scenario, options, flags.replay, takeover);
+  }
+  if (flags.takeover_tick >= 0 || !flags.takeover_robots.empty()) {
+    throw fleet::common::FlagError("--takeover-tick and --takeover-robot need --replay");
+  }
+  if (flags.inproc) return fleet::inproc::run_inproc(scenario, options, agents);
   if (flags.agent_controller || !flags.params.empty()) {
-    throw fleet::common::FlagError("--agent-controller and --param need --inproc (agent processes take them otherwise)");
+    throw fleet::common::FlagError(
+        "--agent-controller and --param need --inproc or --replay (agent processes take them otherwise)");
   }
   return fleet::sim::run_world_process(scenario, options);
 }

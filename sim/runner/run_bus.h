@@ -26,6 +26,9 @@ class RunInbox {
   virtual void on_command(const fleet::robot_command_t& command, int channel_robot_id) = 0;
   // A message on one of our channels that is not of its type.
   virtual void on_undecodable() = 0;
+  // The bus knows robot `robot_id` will not answer this tick (a re-simulation of a
+  // tick whose deadline the recorded run missed): it misses its deadline now.
+  virtual void on_silent(int robot_id) = 0;
 };
 
 class RunBus {

@@ -230,6 +230,10 @@ void RunCoordinator::on_command(const fleet::robot_command_t& command, int chann
   agent.last_applied_tick = command.tick;
 }
 
+void RunCoordinator::on_silent(int robot_id) {
+  if (robot_id >= 0 && robot_id < loop_.robot_count()) agents_[static_cast<size_t>(robot_id)].silent = true;
+}
+
 // Agents whose robot needs no command (it reached its goal) hear no sensor
 // messages: the heartbeat tells them the world is alive.
 void RunCoordinator::maybe_heartbeat(int64_t now_us) {
@@ -249,6 +253,7 @@ void RunCoordinator::lockstep_exchange() {
   waiting.clear();
   for (int id = 0; id < loop_.robot_count(); ++id) {
     agents_[static_cast<size_t>(id)].answered = false;
+    agents_[static_cast<size_t>(id)].silent = false;
     if (needs_command(id)) {
       publish_sensors(id);
       waiting.push_back(id);
@@ -264,6 +269,10 @@ void RunCoordinator::lockstep_exchange() {
                   waiting.end());
     if (waiting.empty()) break;
     const int64_t now = clock_.now_us();
+    if (std::all_of(waiting.begin(), waiting.end(), [this](int id) { return agents_[static_cast<size_t>(id)].silent; })) {
+      for (int id : waiting) miss_deadline(id, now);
+      break;
+    }
     if (now >= deadline_us || clock_.stop_requested()) {
       for (int id : waiting) miss_deadline(id, now);
       break;

@@ -75,6 +75,7 @@ class RunCoordinator : private RunInbox {
     std::string controller;
     int64_t last_heard_us{};
     bool answered{};      // lockstep: the command of the current tick came
+    bool silent{};        // lockstep: the bus said none will come this tick
     RobotInput input{brake_input()};
     int8_t behavior{fleet::robot_command_t::BEHAVIOR_STOP};
     int32_t active_rays_mask{};
@@ -85,6 +86,7 @@ class RunCoordinator : private RunInbox {
   void on_hello(const fleet::hello_t& hello) override;
   void on_command(const fleet::robot_command_t& command, int channel_robot_id) override;
   void on_undecodable() override { rejected_.add(Rejection::kUndecodable); }
+  void on_silent(int robot_id) override;
 
   bool wait_for_agents();
   bool wait_for_rejoin();

@@ -4,8 +4,8 @@ import argparse
 import subprocess
 import sys
 
-from . import (bench_cmd, compare_cmd, export_cmd, render_cmd, run_cmd, scenarios_cmd, setup_cmd,
-               spy_cmd, stress_cmd)
+from . import (bench_cmd, compare_cmd, export_cmd, render_cmd, resim_cmd, run_cmd, scenarios_cmd,
+               setup_cmd, spy_cmd, stress_cmd)
 from .errors import EXIT_USAGE, FleetError
 from .fd_limit import MAX_LANES
 from .paths import Paths
@@ -34,6 +34,8 @@ commands:
   compare     the navigation benchmark: a suite of scene families x controllers x seeds;
               results.csv, report.md, plots, --baseline regression check
   export      convert a run's LCM log to an MCAP file for Foxglove (3D scene, per-robot plots)
+  resim       re-simulate a recorded run from its log and compare frame by frame, or hand a
+              robot to another controller from a tick on (the counterfactual)
   spy         lcm-spy on a live run (or lcm-logplayer-gui + lcm-spy on a log), decoding our types
 
 exit status: 0 success, 1 failure, 2 bad input (nothing started), 128+N interrupted by signal N."""
@@ -201,6 +203,11 @@ def make_run_parser():
     parser.add_argument("--record-sensors", action="store_true",
                         help="also record every FLEET_SENSORS_<id> message (left out by default: "
                              "the world recomputes them from the recorded commands)")
+    # tools/fleet resim's own: the world replays LOG's commands (fleet-sim --replay).
+    parser.add_argument("--replay", metavar="LOG", help=argparse.SUPPRESS)
+    parser.add_argument("--takeover-tick", type=int, help=argparse.SUPPRESS)
+    parser.add_argument("--takeover-robot", type=int, action="append", default=[],
+                        help=argparse.SUPPRESS)
     parser.add_argument("--inproc", action="store_true",
                         help="run every robot's controller inside the world process (no agent "
                              "processes; the same commands, frame for frame, faster sweeps)")
@@ -282,6 +289,7 @@ COMMANDS = {
     "compare": compare_cmd.compare_command,
     "export": export_cmd.export_command,
     "spy": spy_cmd.spy_command,
+    "resim": resim_cmd.resim_command,
 }
 
 

@@ -260,8 +260,16 @@ class Run:
         argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
         if args.controller:
             argv += ["--controller", args.controller]
-        if getattr(args, "inproc", False):  # the agents' own flags, for the agents inside
-            argv += ["--inproc"]
+        replay = getattr(args, "replay", None)
+        if getattr(args, "inproc", False) or replay:  # the agents' own flags, for the agents inside
+            if replay:
+                argv += ["--replay", replay]
+                if args.takeover_tick is not None:
+                    argv += ["--takeover-tick", str(args.takeover_tick)]
+                for robot in args.takeover_robot:
+                    argv += ["--takeover-robot", str(robot)]
+            else:
+                argv += ["--inproc"]
             if args.controller:
                 argv += ["--agent-controller", args.controller]
             for param in args.param:
@@ -552,7 +560,7 @@ def run_command(paths, args):
     run.lanes = lanes
     max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
     run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
-    in_world = args.world_only or getattr(args, "inproc", False)
+    in_world = args.world_only or getattr(args, "inproc", False) or getattr(args, "replay", None)
     agent_ids = [] if in_world else [i for i in range(robots) if i not in external]
     what = "agents only" if args.agents_only else ("world only" if args.world_only else "")
     say(f"{scenario_name}: {robots} robot(s){' (' + what + ')' if what else ''}, out {out_dir}")

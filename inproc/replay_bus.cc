@@ -1,0 +1,99 @@
+#include "inproc/replay_bus.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace fleet::inproc {
+
+ReplayBus::ReplayBus(sim::RunBus& outside, int robot_count, RecordedCommands recorded, const Takeover& takeover)
+    : outside_(outside),
+      recorded_(std::move(recorded)),
+      takeover_(takeover),
+      said_hello_(static_cast<size_t>(robot_count), false) {
+  for (int id : takeover.robots) {
+    if (id < 0 || id >= robot_count) {
+      throw std::invalid_argument("robot " + std::to_string(id) + " is not in this run (robots 0.." +
+                                  std::to_string(robot_count - 1) + ")");
+    }
+    agents_.emplace(id, agent::RobotAgent(id, takeover.agents.controller, takeover.agents.params));
+  }
+}
+
+void ReplayBus::publish_sensors(const fleet::robot_sensors_t& msg) {
+  const int id = msg.robot_id;
+  auto agent = agents_.find(id);
+  const fleet::robot_command_t* own = nullptr;
+  if (agent != agents_.end()) {
+    // A taken-over robot's agent sees every sensor message from the start, so its
+    // controller's memory (map, way, stall state) is warm at the takeover.
+    try {
+      own = agent->second.answer(msg);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("robot " + std::to_string(id) + ": " + error.what());
+    }
+  }
+  if (live(id, msg.tick)) {
+    if (own != nullptr) commands_.push_back(*own);
+    return;
+  }
+  const auto key = std::make_pair(id, msg.tick);
+  const auto recorded = recorded_.commands.find(key);
+  if (recorded_.missed.count(key) > 0 || recorded == recorded_.commands.end()) {
+    if (recorded == recorded_.commands.end() && recorded_.missed.count(key) == 0) ++unrecorded_;
+    silent_.push_back(id);
+    return;
+  }
+  fleet::robot_command_t command = recorded->second;
+  command.run_id = msg.run_id;  // the recorded run's id (resim reuses it), whatever the log said
+  commands_.push_back(command);
+}
+
+void ReplayBus::publish_control(const fleet::run_control_t& msg) {
+  outside_.publish_control(msg);
+  if (msg.kind == fleet::run_control_t::ANNOUNCE) {
+    for (size_t id = 0; id < said_hello_.size(); ++id) {
+      if (said_hello_[id]) continue;
+      said_hello_[id] = true;
+      fleet::hello_t hello;
+      hello.utime = msg.utime;
+      hello.run_id = msg.run_id;
+      hello.tick = -1;
+      hello.robot_id = static_cast<int32_t>(id);
+      const auto agent = agents_.find(static_cast<int>(id));
+      hello.controller = agent != agents_.end() ? agent->second.controller_name() : "replay";
+      hello.pid = takeover_.agents.pid;
+      hello.host = takeover_.agents.host;
+      hellos_.push_back(hello);
+    }
+  } else if (msg.kind == fleet::run_control_t::WELCOME) {
+    const auto agent = agents_.find(msg.robot_id);
+    if (agent != agents_.end()) {
+      try {
+        agent->second.welcome(msg);
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("robot " + std::to_string(msg.robot_id) + ": " + error.what());
+      }
+    }
+  }
+}
+
+void ReplayBus::wait(int timeout_ms, sim::RunInbox& inbox) {
+  if (hellos_.empty() && commands_.empty() && silent_.empty()) {
+    outside_.wait(timeout_ms, inbox);
+    return;
+  }
+  while (!hellos_.empty()) {
+    const fleet::hello_t hello = hellos_.front();
+    hellos_.pop_front();
+    inbox.on_hello(hello);
+  }
+  while (!commands_.empty()) {
+    const fleet::robot_command_t command = commands_.front();
+    commands_.pop_front();
+    inbox.on_command(command, command.robot_id);
+  }
+  for (int id : silent_) inbox.on_silent(id);
+  silent_.clear();
+}
+
+}  // namespace fleet::inproc
