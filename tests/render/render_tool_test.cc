@@ -215,6 +215,41 @@ TEST_F(RenderToolTest, StaticsFromTheSceneMessageDrawTheSamePicture) {
   }
 }
 
+// --diff draws the other run's robots as ghosts: against a copy of the run with
+// its robots shifted, the frame shows them where the plain frame has none.
+TEST_F(RenderToolTest, DiffDrawsTheOtherRunsRobotsAsGhosts) {
+  std::vector<test::RawEvent> shifted;
+  for (const test::RawEvent& event : test::synthetic_run(30, 2)) {
+    if (event.channel != "FLEET_WORLD") {
+      shifted.push_back(event);
+      continue;
+    }
+    fleet::world_state_t world;
+    ASSERT_GT(world.decode(event.data.data(), 0, static_cast<int>(event.data.size())), 0);
+    for (fleet::body_t& body : world.bodies) {
+      if (body.kind == fleet::body_t::KIND_ROBOT) body.y_m += 2.5f;
+    }
+    shifted.push_back(test::encode_event("FLEET_WORLD", world, event.timestamp_us));
+  }
+  test::write_log(path("other.lcmlog"), shifted);
+  const std::string log = write_synthetic("run.lcmlog", 30);
+  auto frame_of = [&](const std::string& dir, std::vector<std::string> extra) {
+    std::vector<std::string> args = {log, "--frames", path(dir), "--fps", "2", "--size", "320x240"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult run = render(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return read_png(path(dir) + "/frame_000000.png");
+  };
+  const Image plain = frame_of("plain", {});
+  const Image ghosts = frame_of("ghosts", {"--diff", path("other.lcmlog")});
+  size_t changed = 0;
+  for (size_t i = 0; i < plain.rgb.size(); ++i) changed += plain.rgb[i] != ghosts.rgb[i];
+  EXPECT_GT(changed, 100u) << "the shifted run's robots appear as ghosts";
+  const ProcessResult missing = render({log, "--paths", path("p.png"), "--diff", path("nope.lcmlog")});
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("nope.lcmlog"));
+}
+
 TEST_F(RenderToolTest, OurPngReaderReadsFfmpegsPngs) {
   const std::string log = write_synthetic("run.lcmlog", 10);
   ASSERT_EQ(render({log, "--frames", path("frames"), "--size", "160x120"}).exit_code, 0);

@@ -51,6 +51,8 @@ struct Frame {
   float arena_y_m{};
   std::vector<Body> bodies;   // static and moving obstacles, pedestrians (robots are in `robots`)
   std::vector<Robot> robots;  // ordered by id
+  // fleet-render --diff: the other run's robot bodies at the same tick, drawn as ghosts.
+  std::vector<Body> ghosts;
 };
 
 }  // namespace fleet::render

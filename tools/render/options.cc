@@ -77,6 +77,9 @@ fails, 2 bad command line.)");
   app.add_option("--pedestrian", o.pedestrian_id,
                  "the chase view follows this pedestrian instead, its speed in the overlay")
       ->type_name("ID")->check(common::at_least(0));
+  app.add_option("--diff", o.diff_path,
+                 "another run's log (e.g. tools/fleet resim's): its robots drawn as ghosts, tick by tick")
+      ->type_name("OTHER_LOG");
   app.add_flag("--progress", o.progress, "show the progress bar even when stderr is not a terminal");
 }
 

@@ -20,6 +20,7 @@ struct RenderOptions {
   double speed{1.0};        // video time = sim time / speed
   ViewMode view{ViewMode::kTop};
   int robot_id{0};          // followed by the chase view
+  std::string diff_path;    // another run's log: its robots drawn as ghosts in the same video
   int pedestrian_id{-1};    // >= 0: the chase view follows this pedestrian instead, its speed in the overlay
   bool progress{false};     // force the progress bar even when stderr is not a tty
   bool null_output{false};  // render every frame, write none (measures rendering alone)

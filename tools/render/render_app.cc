@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -237,6 +238,22 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
       return 1;
     }
 
+    // --diff: the other run's robot bodies by tick, drawn as ghosts.
+    std::map<int64_t, std::vector<Body>> ghosts;
+    if (!options.diff_path.empty()) {
+      const WorldPass other = for_each_world_frame(options.diff_path, [&](int64_t, const Frame& frame) {
+        std::vector<Body>& bodies = ghosts[frame.tick];
+        for (const Robot& robot : frame.robots) {
+          if (robot.has_body) bodies.push_back(robot.body);
+        }
+      });
+      if (ghosts.empty()) {
+        err << "fleet-render: --diff log '" << options.diff_path << "' has no " << kWorldChannel << " frames ("
+            << other.report.events_read << " events read)\n";
+        return 1;
+      }
+    }
+
     if (!options.paths_path.empty()) {
       write_png(options.paths_path, draw_paths(paths.scene(), options.width, options.height));
       out << "wrote " << options.paths_path << " (" << paths.scene().robots.size()
@@ -272,7 +289,15 @@ int run_render(const RenderOptions& options, std::ostream& out, std::ostream& er
         }
         if (next >= chosen.size() || chosen[next] != index) return;
         const Camera camera = camera_for(options, frame, aspect, chase);
-        Image& image = renderer.render(frame, camera, trails);
+        const Frame* drawn = &frame;
+        Frame with_ghosts;
+        if (!ghosts.empty()) {
+          with_ghosts = frame;
+          const auto other = ghosts.find(frame.tick);
+          if (other != ghosts.end()) with_ghosts.ghosts = other->second;
+          drawn = &with_ghosts;
+        }
+        Image& image = renderer.render(*drawn, camera, trails);
         if (options.view == ViewMode::kChase && options.pedestrian_id >= 0) {
           char label[96];
           std::snprintf(label, sizeof label, "%s  P%d %.2f M/S", view_label.c_str(), options.pedestrian_id,

@@ -169,6 +169,7 @@ Image& SceneRenderer::render(const Frame& frame, const Camera& camera, const Tra
     glPopMatrix();
   }
   draw_robots(frame);
+  draw_ghosts(frame);
   glDisable(GL_LIGHTING);
   draw_rays(frame);
   read_back();
@@ -226,6 +227,22 @@ void SceneRenderer::draw_ground(const Frame& frame) {
   }
   glEnd();
   glEnable(GL_LIGHTING);
+}
+
+// The other run's robots: translucent, in their own colours, over everything opaque.
+void SceneRenderer::draw_ghosts(const Frame& frame) {
+  if (frame.ghosts.empty()) return;
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  for (const Body& body : frame.ghosts) {
+    push_body_transform(body);
+    color(mix(robot_color(body.id), {1, 1, 1}, 0.4f), 0.45f);
+    glCallList(cube_list_);
+    glPopMatrix();
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
 }
 
 void SceneRenderer::draw_robots(const Frame& frame) {

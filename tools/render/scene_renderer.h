@@ -31,6 +31,7 @@ class SceneRenderer {
   void ensure_static_list(const Frame& frame);
   void draw_ground(const Frame& frame);
   void draw_robots(const Frame& frame);
+  void draw_ghosts(const Frame& frame);
   void draw_rays(const Frame& frame);
   void draw_trails(const Frame& frame, const TrailSet& trails, double fade_s);
   void read_back();
