@@ -71,7 +71,7 @@ class AgentProcess {
 
  private:
   void send_hello() {
-    fleet::hello_t hello;
+    fleet::hello_t hello{};
     hello.utime = common::epoch_us();
     hello.run_id = run_id_;
     hello.tick = robot_.last_tick();

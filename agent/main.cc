@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agent/agent_process.h"
+#include "agent/batch_agent_process.h"
 #include "agent/controller/controller.h"
 #include "agent/controller/controller_params.h"
 #include "common/cli.h"
@@ -50,8 +51,14 @@ int do_main(int argc, char** argv) {
   CLI::App app(kDescription, "fleet-agent");
   fleet::common::use_fleet_conventions(app);
   app.footer(footer());
-  app.add_option("--id", options.robot_id, "robot id to drive")->type_name("N")->required()->default_str("")
+  std::string ids;
+  auto* id_flag = app.add_option("--id", options.robot_id, "robot id to drive")->type_name("N")->default_str("")
       ->check(fleet::common::at_least(0));
+  auto* ids_flag = app.add_option("--ids", ids,
+                                  "drive robots A..B in this one process, one batched sensor message and one "
+                                  "batched command per tick (instead of --id)")
+      ->type_name("A-B");
+  id_flag->excludes(ids_flag);
   app.add_option("--lcm-url", options.lcm_url, "LCM provider")->type_name("URL");
   app.add_option("--run-id", options.run_id, "join only this run (empty: the first run announced)")->type_name("ID");
   app.add_option("--controller", options.controller,
@@ -65,6 +72,9 @@ int do_main(int argc, char** argv) {
   app.add_option("--wait-timeout", options.wait_timeout_s, "exit when no world appears this long [s]")
       ->type_name("SEC");
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
+  if (id_flag->count() == 0 && ids.empty()) throw fleet::common::FlagError("--id N or --ids A-B is required (see --help)");
+  std::vector<int> batch;
+  if (!ids.empty()) batch = fleet::common::parse_id_range(ids, "--ids");
   for (const std::string& text : params) {
     const auto [key, value] = fleet::common::parse_name_value(text);
     options.params.insert_or_assign(key, value);
@@ -76,6 +86,7 @@ int do_main(int argc, char** argv) {
   fleet::agent::make_controller(options.controller.value_or("fleet"), controller_params);
 
   fleet::common::install_stop_handlers();
+  if (!batch.empty()) return fleet::agent::run_batch_agent_process(options, batch);
   return fleet::agent::run_agent_process(options);
 }
 

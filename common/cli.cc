@@ -58,6 +58,31 @@ std::pair<std::string, double> parse_name_value(const std::string& text) {
   return {text.substr(0, eq), number};
 }
 
+std::vector<int> parse_id_range(const std::string& text, const std::string& flag) {
+  const size_t dash = text.find('-');
+  const std::string first = text.substr(0, dash);
+  const std::string last = dash == std::string::npos ? first : text.substr(dash + 1);
+  auto number = [&](const std::string& part) {
+    size_t used = 0;
+    int value = -1;
+    try {
+      value = std::stoi(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || value < 0) {
+      throw FlagError(flag + " '" + text + "': expected A-B with robot ids 0 <= A <= B");
+    }
+    return value;
+  };
+  const int a = number(first);
+  const int b = number(last);
+  if (b < a) throw FlagError(flag + " '" + text + "': expected A-B with robot ids 0 <= A <= B");
+  std::vector<int> ids;
+  for (int id = a; id <= b; ++id) ids.push_back(id);
+  return ids;
+}
+
 std::string exact_text(double value) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.17g", value);

@@ -37,6 +37,9 @@ std::pair<std::string, double> parse_name_value(const std::string& text);
 // The check of a --param value, with parse_name_value's message.
 CLI::Validator name_value();
 
+// "A-B" (or "A") as the ids A..B, ascending; throws FlagError naming `flag`.
+std::vector<int> parse_id_range(const std::string& text, const std::string& flag);
+
 // A double as text that parses back to the same double (%.17g).
 std::string exact_text(double value);
 

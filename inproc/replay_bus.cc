@@ -54,7 +54,7 @@ void ReplayBus::publish_control(const fleet::run_control_t& msg) {
     for (size_t id = 0; id < said_hello_.size(); ++id) {
       if (said_hello_[id]) continue;
       said_hello_[id] = true;
-      fleet::hello_t hello;
+      fleet::hello_t hello{};
       hello.utime = msg.utime;
       hello.run_id = msg.run_id;
       hello.tick = -1;

@@ -2,6 +2,7 @@
 # globbed, so a new file is seen) and writes C++ and Python into the build tree.
 set(FLEET_LCM_TYPES
   body_t
+  commands_batch_t
   fleet_event_t
   hello_t
   neighbour_t
@@ -12,6 +13,7 @@ set(FLEET_LCM_TYPES
   robot_state_t
   run_control_t
   scene_t
+  sensors_batch_t
   world_state_t
 )
 

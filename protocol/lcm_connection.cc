@@ -17,4 +17,8 @@ std::string sensors_channel(int robot_id) { return "FLEET_SENSORS_" + std::to_st
 
 std::string command_channel(int robot_id) { return "FLEET_COMMAND_" + std::to_string(robot_id); }
 
+std::string sensors_batch_channel(int batch_first) { return "FLEET_SENSORS_BATCH_" + std::to_string(batch_first); }
+
+std::string command_batch_channel(int batch_first) { return "FLEET_COMMAND_BATCH_" + std::to_string(batch_first); }
+
 }  // namespace fleet::protocol

@@ -17,6 +17,9 @@ std::unique_ptr<lcm::LCM> open_lcm(const std::string& url);
 // The robot-suffixed channel names (docs/architecture.md, "Lockstep protocol").
 std::string sensors_channel(int robot_id);
 std::string command_channel(int robot_id);
+// A batched agent's channels (hello_t.batch_first), on the lane of that robot.
+std::string sensors_batch_channel(int batch_first);
+std::string command_batch_channel(int batch_first);
 inline constexpr const char* kWorldChannel = "FLEET_WORLD";
 inline constexpr const char* kSceneChannel = "FLEET_SCENE";  // on the FLEET_WORLD lane
 inline constexpr const char* kEventsChannel = "FLEET_EVENTS";

@@ -29,12 +29,40 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
     if (new_lane) {
       lane_urls.push_back(url);
       robot_lane_.back()->subscribe("FLEET_COMMAND_[0-9]+", &LcmRunBus::on_command, this);
+      robot_lane_.back()->subscribe("FLEET_COMMAND_BATCH_[0-9]+", &LcmRunBus::on_command_batch, this);
     }
   }
+  batch_of_.assign(static_cast<size_t>(robot_count), -1);
+  pending_.resize(static_cast<size_t>(robot_count));
 }
 
 void LcmRunBus::publish_sensors(const fleet::robot_sensors_t& msg) {
-  robot_lane_.at(static_cast<size_t>(msg.robot_id))->publish(protocol::sensors_channel(msg.robot_id), &msg);
+  const size_t id = static_cast<size_t>(msg.robot_id);
+  const int first = batch_of_.at(id);
+  if (first < 0) {
+    robot_lane_.at(id)->publish(protocol::sensors_channel(msg.robot_id), &msg);
+    return;
+  }
+  fleet::sensors_batch_t& batch = pending_[static_cast<size_t>(first)];
+  if (batch.sensors.empty()) {
+    pending_batches_.push_back(first);
+    batch.utime = msg.utime;
+    batch.run_id = msg.run_id;
+    batch.tick = msg.tick;
+    batch.batch_first = first;
+  }
+  batch.sensors.push_back(msg);
+}
+
+// A batch goes when the coordinator starts waiting: after every sensor message of the tick (or re-send).
+void LcmRunBus::flush_batches() {
+  for (int first : pending_batches_) {
+    fleet::sensors_batch_t& batch = pending_[static_cast<size_t>(first)];
+    batch.num_sensors = static_cast<int32_t>(batch.sensors.size());
+    robot_lane_[static_cast<size_t>(first)]->publish(protocol::sensors_batch_channel(first), &batch);
+    batch.sensors.clear();  // keeps its capacity
+  }
+  pending_batches_.clear();
 }
 
 void LcmRunBus::publish_world(const fleet::world_state_t& msg) { world_lane_->publish(protocol::kWorldChannel, &msg); }
@@ -48,6 +76,7 @@ void LcmRunBus::publish_control(const fleet::run_control_t& msg) {
 }
 
 void LcmRunBus::wait(int timeout_ms, RunInbox& inbox) {
+  flush_batches();
   inbox_ = &inbox;
   lcm_.handle_timeout(timeout_ms);
   inbox_ = nullptr;
@@ -60,7 +89,26 @@ void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string&) {
     inbox_->on_undecodable();
     return;
   }
+  // A batched agent's robots get their sensors in one message (the batch must lie
+  // inside the run; the coordinator judges the hello itself).
+  const int n = static_cast<int>(batch_of_.size());
+  if (hello.batch_count > 0 && hello.robot_id >= 0 && hello.robot_id < n && hello.batch_first >= 0 &&
+      hello.batch_first <= hello.robot_id && hello.robot_id < hello.batch_first + hello.batch_count) {
+    batch_of_[static_cast<size_t>(hello.robot_id)] = hello.batch_first;
+  } else if (hello.robot_id >= 0 && hello.robot_id < n && hello.batch_count == 0) {
+    batch_of_[static_cast<size_t>(hello.robot_id)] = -1;  // a rejoining single agent
+  }
   inbox_->on_hello(hello);
+}
+
+void LcmRunBus::on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  if (inbox_ == nullptr) return;
+  fleet::commands_batch_t batch;
+  if (batch.decode(buffer->data, 0, buffer->data_size) < 0) {
+    inbox_->on_undecodable();
+    return;
+  }
+  for (const fleet::robot_command_t& command : batch.commands) inbox_->on_command(command, command.robot_id);
 }
 
 void LcmRunBus::on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel) {

@@ -9,6 +9,9 @@
 #include "protocol/lanes.h"
 #include "sim/runner/run_bus.h"
 
+#include <fleet/commands_batch_t.hpp>
+#include <fleet/sensors_batch_t.hpp>
+
 namespace fleet::sim {
 
 class LcmRunBus : public RunBus {
@@ -27,12 +30,19 @@ class LcmRunBus : public RunBus {
  private:
   void on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel);
+  void on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel);
+  void flush_batches();
 
   protocol::LcmGroup lcm_;
   lcm::LCM* control_{};                // hello, control, events
   lcm::LCM* world_lane_{};             // FLEET_WORLD
   std::vector<lcm::LCM*> robot_lane_;  // by robot id: its sensors and commands
   RunInbox* inbox_{};                  // set while waiting
+  // Batched agents (hello_t.batch_*): robot id -> its batch's first robot, -1 for none;
+  // the sensor messages of a batch wait here for the next wait() and go as one message.
+  std::vector<int> batch_of_;
+  std::vector<fleet::sensors_batch_t> pending_;  // by batch first robot
+  std::vector<int> pending_batches_;
 };
 
 // The id in a FLEET_COMMAND_<id> channel name, -1 when there is none.

@@ -175,7 +175,7 @@ TEST(Reliability, GarbageAndForeignMessagesAreIgnoredAndCounted) {
   std::atomic<bool> stop{false};
   std::thread noise([&] {
     const char junk[] = "\x01\x02garbage that is no LCM type";
-    fleet::hello_t foreign;  // a foreign type on a command channel
+    fleet::hello_t foreign{};  // a foreign type on a command channel
     foreign.run_id = run.run_id();
     fleet::robot_command_t other_run;
     other_run.run_id = "not-this-run";

@@ -159,11 +159,11 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
   struct Pending {
     int64_t at;
     bool is_hello;
-    fleet::hello_t hello;
+    fleet::hello_t hello{};
     fleet::robot_command_t command;
   };
   void schedule_hello(int id, const std::string& rid, int64_t at = -1) {
-    fleet::hello_t h;
+    fleet::hello_t h{};
     h.run_id = rid;
     h.robot_id = id;
     h.pid = agents[static_cast<size_t>(id)].pid;
@@ -303,7 +303,7 @@ TEST(RunCoordinator, AnAgentThatNeverSaysHelloAbortsTheRunNamingTheRobot) {
 TEST(RunCoordinator, ASecondAgentForTheSameRobotIsRefused) {
   const Scenario s = two_robots(1.0);
   FakeBus bus(2);
-  fleet::hello_t intruder;
+  fleet::hello_t intruder{};
   intruder.run_id = bus.run_id;
   intruder.robot_id = 0;
   intruder.pid = 999;
@@ -333,7 +333,7 @@ TEST(RunCoordinator, ForeignStaleNanAndUndecodableMessagesAreCountedByReason) {
   fleet::robot_command_t unknown = nan;
   unknown.forward_force_n = 1.0;
   unknown.robot_id = 7;
-  fleet::hello_t stranger;
+  fleet::hello_t stranger{};
   stranger.run_id = "ffffffffffff";
   stranger.robot_id = 0;
   bus.inject_command(foreign);

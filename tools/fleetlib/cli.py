@@ -195,6 +195,12 @@ def make_run_parser():
     parser.add_argument("--agents-only", action="store_true",
                         help="start only the agents, for a world started with --world-only "
                              "(needs --lcm-url)")
+    parser.add_argument("--ids", metavar="A-B",
+                        help="with --agents-only: start only robots A..B's agents (a fleet spread "
+                             "over hosts: each host starts its share)")
+    parser.add_argument("--robots-per-agent", type=_positive_int, metavar="K",
+                        help="each agent process drives K consecutive robots, with one batched "
+                             "sensor and command message per tick (default 1: a process per robot)")
     parser.add_argument("--world-only", action="store_true",
                         help="start only logger + world; prints the agents' command line")
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",

@@ -105,6 +105,17 @@ def check_scenario(sim_exe, scenario_file, agents, seed, extra=()):
     return robots, info
 
 
+def id_batches(ids, size):
+    """(first, last) of runs of at most `size` consecutive ids: one batched agent each."""
+    batches = []
+    for robot_id in ids:
+        if batches and robot_id == batches[-1][1] + 1 and robot_id - batches[-1][0] < size:
+            batches[-1][1] = robot_id
+        else:
+            batches.append([robot_id, robot_id])
+    return [tuple(b) for b in batches]
+
+
 NOT_SENSORS_REGEX = "(?!FLEET_SENSORS_).*"  # LCM anchors it: every channel but the sensors
 
 
@@ -293,10 +304,18 @@ class Run:
         self.watch_output(self.sim, logs_dir / "sim.log", self._sim_line)
 
     def start_agents(self, agent_exe, ids, logs_dir, with_run_id):
-        for robot_id in ids:
-            argv = self.agent_argv(agent_exe, robot_id, with_run_id)
-            self.agents.append(
-                self.sup.start(f"agent-{robot_id}", argv, logs_dir / f"agent-{robot_id}.log"))
+        per_agent = getattr(self.args, "robots_per_agent", None) or 1
+        if per_agent == 1:
+            for robot_id in ids:
+                argv = self.agent_argv(agent_exe, robot_id, with_run_id)
+                self.agents.append(
+                    self.sup.start(f"agent-{robot_id}", argv, logs_dir / f"agent-{robot_id}.log"))
+            return
+        for first, last in id_batches(ids, per_agent):
+            argv = self.agent_argv(agent_exe, first, with_run_id)
+            argv[argv.index("--id"):argv.index("--id") + 2] = ["--ids", f"{first}-{last}"]
+            name = f"agent-{first}-{last}"
+            self.agents.append(self.sup.start(name, argv, logs_dir / f"{name}.log"))
 
     # The world's output --------------------------------------------------------------------
 
@@ -562,6 +581,17 @@ def run_command(paths, args):
     run.timeout_s = args.timeout or 10.0 * max_time_s + 60.0
     in_world = args.world_only or getattr(args, "inproc", False) or getattr(args, "replay", None)
     agent_ids = [] if in_world else [i for i in range(robots) if i not in external]
+    if getattr(args, "ids", None):
+        first, _, last = args.ids.partition("-")
+        if not args.agents_only:
+            raise FleetError("--ids A-B goes with --agents-only (the world runs elsewhere)", EXIT_USAGE)
+        try:
+            first, last = int(first), int(last or first)
+        except ValueError:
+            raise FleetError(f"--ids '{args.ids}': expected A-B", EXIT_USAGE) from None
+        if not 0 <= first <= last < robots:
+            raise FleetError(f"--ids {args.ids}: robot ids are 0..{robots - 1}", EXIT_USAGE)
+        agent_ids = [i for i in agent_ids if first <= i <= last]
     what = "agents only" if args.agents_only else ("world only" if args.world_only else "")
     say(f"{scenario_name}: {robots} robot(s){' (' + what + ')' if what else ''}, out {out_dir}")
     if args.agents_only:

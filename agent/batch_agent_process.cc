@@ -1,0 +1,182 @@
+#include "agent/batch_agent_process.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include <fleet/commands_batch_t.hpp>
+#include <fleet/hello_t.hpp>
+#include <fleet/run_control_t.hpp>
+#include <fleet/sensors_batch_t.hpp>
+
+#include "agent/robot_agent.h"
+#include "common/process_stats.h"
+#include "common/stop_flag.h"
+#include "common/wall_clock.h"
+#include "protocol/lanes.h"
+#include "protocol/lcm_connection.h"
+
+namespace fleet::agent {
+namespace {
+
+constexpr int64_t kHelloIntervalUs = 200000;
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+class BatchAgentProcess {
+ public:
+  BatchAgentProcess(const AgentOptions& options, const std::vector<int>& ids)
+      : options_(options), run_id_(options.run_id), host_(host_name()), pid_(getpid()), first_(ids.front()) {
+    for (int id : ids) robots_.emplace(id, RobotAgent(id, options.controller, options.params, options.make));
+    control_ = &lcm_.at(options.lcm_url);
+    lane_ = control_;  // until robot first_'s WELCOME names its lane
+    control_->subscribe(protocol::kControlChannel, &BatchAgentProcess::on_control, this);
+    control_->subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
+  }
+
+  int run() {
+    const int64_t start_us = common::monotonic_us();
+    while (!exit_code_) {
+      if (common::stop_requested()) return kAgentExitDone;
+      const int64_t now = common::monotonic_us();
+      if (!run_id_.empty() && welcomed_ < robots_.size() && now >= next_hello_us_) {
+        send_hellos();
+        next_hello_us_ = now + kHelloIntervalUs;
+      }
+      if (last_heard_us_ == 0 && now - start_us > static_cast<int64_t>(options_.wait_timeout_s * 1e6)) {
+        std::fprintf(stderr, "fleet-agent %s: no world answered within %.0f s on %s, exiting\n", name().c_str(),
+                     options_.wait_timeout_s, options_.lcm_url.c_str());
+        return kAgentExitSilent;
+      }
+      if (last_heard_us_ != 0 && now - last_heard_us_ > static_cast<int64_t>(options_.silence_timeout_s * 1e6)) {
+        std::fprintf(stderr, "fleet-agent %s: the world has been silent for %.1f s, exiting\n", name().c_str(),
+                     options_.silence_timeout_s);
+        return kAgentExitSilent;
+      }
+      lcm_.handle_timeout(50);
+    }
+    return *exit_code_;
+  }
+
+ private:
+  std::string name() const {
+    return std::to_string(first_) + "-" + std::to_string(robots_.rbegin()->first);
+  }
+
+  void send_hellos() {
+    for (const auto& [id, robot] : robots_) {
+      if (robot.welcomed()) continue;
+      fleet::hello_t hello{};
+      hello.utime = common::epoch_us();
+      hello.run_id = run_id_;
+      hello.tick = robot.last_tick();
+      hello.robot_id = id;
+      hello.controller = robot.controller_name();
+      hello.pid = pid_;
+      hello.host = host_;
+      hello.batch_first = first_;
+      hello.batch_count = static_cast<int32_t>(robots_.size());
+      control_->publish(protocol::kHelloChannel, &hello);
+    }
+  }
+
+  void on_control(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    fleet::run_control_t msg;
+    if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;
+    if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) run_id_ = msg.run_id;
+    if (msg.run_id != run_id_) return;
+    last_heard_us_ = common::monotonic_us();
+    auto robot = robots_.find(msg.robot_id);
+    const bool for_me = robot != robots_.end() && msg.pid == pid_;
+    if (msg.kind == fleet::run_control_t::WELCOME && for_me && !robot->second.welcomed()) {
+      try {
+        robot->second.welcome(msg);
+      } catch (const std::invalid_argument& error) {
+        std::fprintf(stderr, "fleet-agent %d: %s\n", msg.robot_id, error.what());
+        exit_code_ = kAgentExitBadInput;
+        return;
+      }
+      ++welcomed_;
+      if (msg.robot_id == first_) join_lane(msg.lane_url);
+      if (welcomed_ == robots_.size()) {
+        std::printf("fleet-agent %s: joined run %s with %zu robots\n", name().c_str(), run_id_.c_str(),
+                    robots_.size());
+        std::fflush(stdout);
+      }
+    } else if (msg.kind == fleet::run_control_t::REFUSE && for_me) {
+      std::fprintf(stderr, "fleet-agent %d: refused by the world: %s\n", msg.robot_id, msg.reason.c_str());
+      exit_code_ = kAgentExitRefused;
+    } else if (msg.kind == fleet::run_control_t::STOP) {
+      int64_t answered = 0;
+      for (const auto& entry : robots_) answered += entry.second.answered();
+      std::printf("fleet-agent %s: run ended (%s), %lld ticks answered, peak RSS %.1f MB\n", name().c_str(),
+                  msg.reason.c_str(), static_cast<long long>(answered), common::peak_rss_mb());
+      exit_code_ = kAgentExitDone;
+    }
+  }
+
+  void join_lane(const std::string& url) {
+    if (url.empty() || url == options_.lcm_url || lane_ != control_) return;
+    lane_ = &lcm_.at(url);
+    lane_->subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
+  }
+
+  void on_batch(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    fleet::sensors_batch_t batch;
+    if (batch.decode(buffer->data, 0, buffer->data_size) < 0) return;
+    if (batch.run_id != run_id_) return;
+    last_heard_us_ = common::monotonic_us();
+    fleet::commands_batch_t& out = commands_;  // reused
+    out.commands.clear();
+    for (const fleet::robot_sensors_t& sensors : batch.sensors) {
+      auto robot = robots_.find(sensors.robot_id);
+      if (robot == robots_.end() || !robot->second.welcomed() || sensors.run_id != run_id_) continue;
+      try {
+        if (const fleet::robot_command_t* command = robot->second.answer(sensors)) out.commands.push_back(*command);
+      } catch (const std::invalid_argument& error) {
+        std::fprintf(stderr, "fleet-agent %d: %s\n", sensors.robot_id, error.what());
+        exit_code_ = kAgentExitBadInput;
+        return;
+      }
+    }
+    if (out.commands.empty()) return;
+    out.utime = batch.utime;
+    out.run_id = run_id_;
+    out.tick = batch.tick;
+    out.batch_first = first_;
+    out.num_commands = static_cast<int32_t>(out.commands.size());
+    lane_->publish(protocol::command_batch_channel(first_), &out);
+  }
+
+  AgentOptions options_;
+  std::string run_id_;
+  std::string host_;
+  int32_t pid_;
+  int first_;
+  std::map<int, RobotAgent> robots_;
+  size_t welcomed_{0};
+  protocol::LcmGroup lcm_;
+  lcm::LCM* control_{};
+  lcm::LCM* lane_{};
+  fleet::commands_batch_t commands_;
+  int64_t last_heard_us_{0};
+  int64_t next_hello_us_{0};
+  std::optional<int> exit_code_;
+};
+
+}  // namespace
+
+int run_batch_agent_process(const AgentOptions& options, const std::vector<int>& ids) {
+  if (ids.empty()) throw std::invalid_argument("no robot ids");
+  BatchAgentProcess process(options, ids);
+  return process.run();
+}
+
+}  // namespace fleet::agent
