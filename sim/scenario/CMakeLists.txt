@@ -7,6 +7,7 @@ add_library(fleet_scenario STATIC
   layout_check.cc
   reachability.cc
   moving_overrides.cc
+  pedestrian_groups.cc
   scenario_error.cc
   scenario_files.cc
   scenario_parser.cc

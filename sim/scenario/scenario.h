@@ -47,6 +47,12 @@ struct MovingObstacleSpec {
   // true: a pedestrian, driven by the social force model (sim/world/social_force.h)
   // towards its path's targets; half_extents_m.x() is its radius.
   bool social_force{false};
+  // A pedestrian walking in a group (the `group` key): the index in
+  // Scenario::moving of the group's first member, whose path chooses the
+  // targets all members walk to; the members are group_leader ..
+  // group_leader + group_size - 1. -1: alone.
+  int group_leader{-1};
+  int group_size{1};
 };
 
 // What every pedestrian of the run shares (the `pedestrians` key).

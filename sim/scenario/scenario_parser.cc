@@ -9,6 +9,7 @@
 #include "sim/scenario/default_sensors.h"
 #include "sim/scenario/generators.h"
 #include "sim/scenario/layout_check.h"
+#include "sim/scenario/pedestrian_groups.h"
 #include "sim/scenario/reachability.h"
 #include "sim/scenario/seeded_random.h"
 #include "sim/scenario/static_clearance.h"
@@ -22,6 +23,7 @@ constexpr size_t kMaxGenerators = 1000;
 constexpr size_t kMaxRays = 64;
 constexpr size_t kMaxWaypoints = 10000;
 constexpr size_t kMaxControllerParams = 256;
+constexpr int64_t kMaxGroupSize = 20;
 constexpr double kMaxArenaSize_m = 1e6;
 constexpr double kMaxTime_s = 1e7;
 // Salts that keep generator, moving obstacle and crowd streams apart when no
@@ -90,6 +92,8 @@ class Parser {
   // `motion: path | social_force` of a single moving obstacle.
   bool parse_motion(const MapFields& map) const;
   void parse_moving(const Field& field, size_t index);
+  // `group: {size, spacing_m}`: the members of `entry`'s group (pedestrian_groups.h), checked.
+  std::vector<MovingObstacleSpec> parse_group(const MovingObstacleSpec& entry, const Field& field);
   Region2 parse_region(const Field& field) const;
   // The value of `key` in a mapping, before its keys are checked (they depend on it).
   Field peek(const Field& field, const std::string& key) const;
@@ -540,11 +544,13 @@ void Parser::parse_moving(const Field& field, size_t index) {
                  "over the cap of " + std::to_string(kMaxMovingObstacles) + " moving obstacles");
   }
   MovingObstacleSpec spec;
+  std::optional<Field> group;
   if (pattern == "random_walk") {
     const MapFields map(reader_, field,
                         {"pattern", "region", "start_m", "speed_mps", "half_extents_m", "seed",
-                         "pass_through", "motion"});
+                         "pass_through", "motion", "group"});
     spec.social_force = parse_motion(map);
+    group = map.get("group");
     spec.pattern = MovingPattern::kRandomWalk;
     const Field region_field = map.require("region");
     const Region2 region = parse_region(region_field);
@@ -572,8 +578,10 @@ void Parser::parse_moving(const Field& field, size_t index) {
     }
   } else {
     const MapFields map(reader_, field,
-                        {"pattern", "waypoints_m", "speed_mps", "half_extents_m", "pass_through", "motion"});
+                        {"pattern", "waypoints_m", "speed_mps", "half_extents_m", "pass_through", "motion",
+                         "group"});
     spec.social_force = parse_motion(map);
+    group = map.get("group");
     spec.pattern = pattern == "loop" ? MovingPattern::kLoop : MovingPattern::kBackAndForth;
     const Field waypoints = map.require("waypoints_m");
     const std::vector<Field> points = reader_.sequence(waypoints, kMaxWaypoints, "waypoints");
@@ -596,7 +604,41 @@ void Parser::parse_moving(const Field& field, size_t index) {
     spec.seed = derive_seed(scenario_.seed, salt);
     if (!spec.pass_through) check_path_clear(spec, points);
   }
-  add_moving({spec}, field);
+  add_moving(group ? parse_group(spec, *group) : std::vector<MovingObstacleSpec>{spec}, field);
+}
+
+std::vector<MovingObstacleSpec> Parser::parse_group(const MovingObstacleSpec& entry, const Field& field) {
+  const MapFields map(reader_, field, {"size", "spacing_m"});
+  if (!entry.social_force) reader_.fail(field, "only pedestrians walk in groups: add motion: social_force");
+  GroupSpec group;
+  const Field size = map.require("size");
+  group.size = static_cast<int>(reader_.integer(size, 2, kMaxGroupSize, "members"));
+  const size_t room = static_cast<size_t>(kMaxMovingObstacles) - scenario_.moving.size();
+  if (static_cast<size_t>(group.size) > room) {
+    reader_.fail(size, "would bring the moving obstacles over the cap of " + std::to_string(kMaxMovingObstacles));
+  }
+  if (auto f = map.get("spacing_m")) {
+    group.spacing_m = reader_.positive(*f);
+    const double diameter_m = 2.0 * entry.half_extents_m.x();
+    if (group.spacing_m <= diameter_m) {
+      reader_.fail(*f, "must exceed a member's diameter (" + format_number(diameter_m) + " m): they would overlap");
+    }
+  }
+  std::vector<MovingObstacleSpec> members =
+      group_members(entry, group, static_cast<int>(scenario_.moving.size()));
+  for (size_t k = 1; k < members.size(); ++k) {
+    const MovingObstacleSpec& m = members[k];
+    const std::string who = "member " + std::to_string(k) + "'s ";
+    for (const Eigen::Vector2d& w : m.waypoints_m) check_inside_arena(field, w);
+    if (m.pattern == MovingPattern::kRandomWalk) {
+      const Eigen::Vector2d start = m.waypoints_m.front();
+      if ((start.array() < m.region_min_m.array()).any() || (start.array() > m.region_max_m.array()).any()) {
+        reader_.fail(field, who + "start " + format_point(start) + " lies outside the region");
+      }
+    }
+    if (!m.pass_through) check_start_clear(m, field, m.waypoints_m.front());
+  }
+  return members;
 }
 
 void Parser::add_boxes(const std::vector<BoxSpec>& boxes, const Field& origin) {

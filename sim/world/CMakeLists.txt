@@ -4,6 +4,7 @@ add_library(fleet_world STATIC
   contact_fault.cc
   contact_tracker.cc
   moving_path.cc
+  pedestrian_neighbours.cc
   neighbour_sensor.cc
   robot_metrics.cc
   sensor_noise.cc

@@ -78,6 +78,8 @@ void MovingPath::retarget_within(double radius_m) {
   if ((target_m_ - position_m_).norm() <= radius_m) target_m_ = next_target();
 }
 
+void MovingPath::retarget() { target_m_ = next_target(); }
+
 void MovingPath::hold() { velocity_mps_ = Eigen::Vector2d::Zero(); }
 
 void MovingPath::turn_back() {

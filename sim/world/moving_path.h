@@ -44,6 +44,8 @@ class MovingPath {
   void set_position(const Eigen::Vector2d& position_m) { position_m_ = position_m; }
   // Draws the next target once the current one is within `radius_m`.
   void retarget_within(double radius_m);
+  // Draws the next target now (a group's other member arrived at it).
+  void retarget();
 
  private:
   Eigen::Vector2d next_target();

@@ -105,6 +105,36 @@ SocialForce social_force(const PedestrianState& self, const Eigen::Vector2d& goa
   for (const OrientedRect& wall : around.walls) {
     f.walls += rect_repulsion(self, wall, p.wall_u0_m2ps2, p.wall_r_m, heading, p, false);
   }
+  if (!around.group.empty()) f.group = group_force(self, heading, around.group, p);
+  return f;
+}
+
+Eigen::Vector2d group_force(const PedestrianState& self, const Eigen::Vector2d& heading,
+                            const std::vector<Eigen::Vector2d>& others, const SocialForceParams& p) {
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  if (others.empty()) return f;
+  Eigen::Vector2d centre = self.position_m;
+  for (const Eigen::Vector2d& o : others) centre += o;
+  centre /= static_cast<double>(others.size() + 1);
+  const Eigen::Vector2d to_centre = centre - self.position_m;
+  const double centre_distance = to_centre.norm();
+  // Gaze: the head turns by alpha beyond the vision half-angle to keep the
+  // centre of mass in view; the discomfort slows the walker along its velocity.
+  if (heading.squaredNorm() > 1e-12 && centre_distance > 1e-9) {
+    const double cos_angle = std::clamp(heading.dot(to_centre) / (heading.norm() * centre_distance), -1.0, 1.0);
+    const double alpha = std::max(0.0, std::acos(cos_angle) - p.group_vision_half_angle_rad);
+    f -= p.group_gaze_beta1_per_s * alpha * self.velocity_mps;
+  }
+  // Attraction: beyond (N - 1) / 2 m of the centre of mass.
+  const double threshold_m = 0.5 * static_cast<double>(others.size());
+  if (centre_distance > threshold_m) f += p.group_attraction_beta2_mps2 * to_centre / centre_distance;
+  // Repulsion from members whose bodies come closer than d (same radius assumed).
+  const double too_close_m = 2.0 * self.radius_m + p.group_repulsion_gap_m;
+  for (const Eigen::Vector2d& o : others) {
+    const Eigen::Vector2d away = self.position_m - o;
+    const double d2 = away.squaredNorm();
+    if (d2 < too_close_m * too_close_m && d2 > 1e-24) f += p.group_repulsion_beta3_mps2 * away / std::sqrt(d2);
+  }
   return f;
 }
 

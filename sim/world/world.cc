@@ -9,6 +9,7 @@
 
 #include "sim/scenario/seeded_random.h"
 #include "sim/world/contact_fault.h"
+#include "sim/world/pedestrian_neighbours.h"
 #include "sim/world/social_force.h"
 
 namespace fleet::sim {
@@ -338,57 +339,65 @@ bool World::moving_blocked(size_t index) {
   return false;
 }
 
+// The pedestrians' scratch, made on the first step with pedestrians.
+struct World::Crowd {
+  PedestrianNeighbours neighbours{kPedestrianReach_m, SocialForceParams{}.step_time_s};
+  std::vector<size_t> moving_index;  // walker -> moving index
+  std::vector<int> walker_of;        // moving index -> walker, -1 for no pedestrian
+  std::vector<PedestrianState> walkers;
+  std::vector<PedestrianNeighbours::Body> bodies;  // robots and the other moving obstacles
+  std::vector<int> near;
+};
+
+// A grouped pedestrian's group: [first, end) of the moving obstacles, clamped
+// (--moving may cut a group short); alone: [index, index + 1).
+std::pair<size_t, size_t> World::group_of(size_t index) const {
+  const MovingObstacleSpec& spec = scenario_.moving[index];
+  if (spec.group_leader < 0 || static_cast<size_t>(spec.group_leader) > index) return {index, index + 1};
+  const size_t first = static_cast<size_t>(spec.group_leader);
+  return {first, std::min(moving_.size(), first + static_cast<size_t>(std::max(1, spec.group_size)))};
+}
+
 void World::pedestrian_accelerations() {
   const SocialForceParams params;
-  Surroundings around;
-  // How far ahead any pedestrian's step reaches now (the query box below).
-  double fastest_mps = 0.0;
-  for (const Moving& m : moving_) {
-    if (m.pedestrian) fastest_mps = std::max(fastest_mps, m.walker.velocity_mps.norm());
+  if (!crowd_) {
+    crowd_ = std::make_unique<Crowd>();
+    std::vector<OrientedRect> rects;
+    std::vector<double> bottoms;
+    for (const BodySnapshot& b : statics_) {
+      rects.push_back({b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad});
+      bottoms.push_back(b.center_m.z() - b.half_extents_m.z());
+    }
+    crowd_->neighbours.set_statics(rects, bottoms);
+    crowd_->walker_of.assign(moving_.size(), -1);
+    for (size_t i = 0; i < moving_.size(); ++i) {
+      if (!moving_[i].pedestrian) continue;
+      crowd_->walker_of[i] = static_cast<int>(crowd_->moving_index.size());
+      crowd_->moving_index.push_back(i);
+    }
   }
-  for (size_t i = 0; i < moving_.size(); ++i) {
+  Crowd& c = *crowd_;
+  c.walkers.clear();
+  for (size_t i : c.moving_index) c.walkers.push_back(moving_[i].walker);
+  c.bodies.clear();
+  for (size_t j = 0; j < dynamic_rects_.size(); ++j) {
+    if (j < moving_.size() && moving_[j].pedestrian) continue;
+    c.bodies.push_back({dynamic_rects_[j], j >= moving_.size()});
+  }
+  c.neighbours.update(c.walkers, c.bodies);
+  Surroundings around;
+  for (size_t w = 0; w < c.walkers.size(); ++w) {
+    const size_t i = c.moving_index[w];
     Moving& m = moving_[i];
-    if (!m.pedestrian) continue;
-    const Eigen::Vector2d p = m.walker.position_m;
-    // Others count up to kPedestrianReach_m from where they are or from where
-    // they will be one step_time ahead (the elliptical potential's foci).
-    const double reach_m = kPedestrianReach_m + m.walker.radius_m;
-    const Eigen::Vector2d box =
-        Eigen::Vector2d::Constant(reach_m + max_pedestrian_radius_m_ + fastest_mps * params.step_time_s);
-    grid_->candidates(p - box, p + box, near_statics_, near_dynamics_);
-    around.pedestrians.clear();
-    around.robots.clear();
-    around.walls.clear();
-    for (int k : near_statics_) {
-      const BodySnapshot& b = statics_[static_cast<size_t>(k)];
-      if (b.center_m.z() - b.half_extents_m.z() >= 2.0 * m.half_extents_m.z()) continue;  // overhead
-      const OrientedRect rect{b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad};
-      if ((rect.center_m - p).norm() - rect.bounding_radius_m() > reach_m) continue;
-      around.walls.push_back(rect);
+    c.neighbours.gather(w, 2.0 * m.half_extents_m.z(), *grid_, scenario_.pedestrians.sees_robots, around, c.near);
+    around.group.clear();
+    const auto [first, end] = group_of(i);
+    for (size_t k = first; k < end; ++k) {
+      if (k != i && moving_[k].pedestrian) around.group.push_back(moving_[k].walker.position_m);
     }
-    for (int k : near_dynamics_) {
-      const size_t j = static_cast<size_t>(k);
-      if (j == i) continue;
-      const OrientedRect& rect = dynamic_rects_[j];
-      if (j < moving_.size() && moving_[j].pedestrian) {
-        const PedestrianState& other = moving_[j].walker;
-        const double near_m = reach_m + other.radius_m;
-        const Eigen::Vector2d ahead = other.position_m + params.step_time_s * other.velocity_mps;
-        if ((other.position_m - p).squaredNorm() > near_m * near_m && (ahead - p).squaredNorm() > near_m * near_m) {
-          continue;
-        }
-        around.pedestrians.push_back(other);
-        continue;
-      }
-      if ((rect.center_m - p).norm() - rect.bounding_radius_m() > reach_m) continue;
-      if (j >= moving_.size()) {
-        if (scenario_.pedestrians.sees_robots) around.robots.push_back(rect);
-      } else {
-        around.walls.push_back(rect);
-      }
-    }
-    const MovingObstacleSpec& spec = scenario_.moving[i];
-    m.acceleration_mps2 = social_force(m.walker, m.path.target_m(), spec.speed_mps, around, params).total();
+    // A group walks to its first member's targets.
+    const Eigen::Vector2d target = moving_[first].path.target_m();
+    m.acceleration_mps2 = social_force(m.walker, target, scenario_.moving[i].speed_mps, around, params).total();
   }
 }
 
@@ -403,7 +412,12 @@ void World::step() {
     if (m.pedestrian) {
       integrate_pedestrian(m.walker, m.acceleration_mps2, scenario_.moving[i].speed_mps, dt_s_);
       m.path.set_position(m.walker.position_m);
-      m.path.retarget_within(kPedestrianArrival_m);
+      const size_t first = group_of(i).first;
+      if (first == i) {
+        m.path.retarget_within(kPedestrianArrival_m);
+      } else if ((moving_[first].path.target_m() - m.walker.position_m).norm() <= kPedestrianArrival_m) {
+        moving_[first].path.retarget();  // a member arrived: the group takes the next target
+      }
       dBodySetLinearVel(m.body, m.walker.velocity_mps.x(), m.walker.velocity_mps.y(), 0.0);
       continue;
     }

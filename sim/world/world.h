@@ -107,6 +107,7 @@ class World {
   struct Ode;
   struct Robot;
   struct Moving;
+  struct Crowd;
 
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void on_near(dxGeom* o1, dxGeom* o2);
@@ -115,6 +116,7 @@ class World {
   // Whether moving obstacle `index`'s next step would run into another moving obstacle.
   bool moving_blocked(size_t index);
   void pedestrian_accelerations();
+  std::pair<size_t, size_t> group_of(size_t moving_index) const;
 
   Scenario scenario_;
   double dt_s_;
@@ -126,6 +128,7 @@ class World {
   std::vector<Moving> moving_;
   bool has_pedestrians_{false};
   double max_pedestrian_radius_m_{0.0};
+  std::unique_ptr<Crowd> crowd_;  // the pedestrians' neighbourhoods, made on the first step with pedestrians
   std::vector<BodySnapshot> statics_;
   std::vector<dxGeom*> static_geoms_;   // grid static index -> geom
   std::vector<dxGeom*> dynamic_geoms_;  // grid dynamic index -> geom: moving obstacles, then robots

@@ -74,6 +74,39 @@ TEST(SocialForce, SpeedIsCapped) {
   EXPECT_NEAR(self.position_m.x(), 0.13, 1e-12);
 }
 
+TEST(GroupForce, AttractionGazeAndRepulsionOfMoussaid2010) {
+  const double pi = std::acos(-1.0);
+  // A pair, the partner 2 m ahead: the centre of mass (1, 0) lies 1 m away, beyond (N - 1) / 2 = 0.5 m:
+  // attraction beta2 = 3 towards it; it is in view (angle 0): no gaze; 2 m apart: no repulsion.
+  const PedestrianState self{{0.0, 0.0}, {1.0, 0.0}, 0.25};
+  const Eigen::Vector2d ahead = group_force(self, {1.0, 0.0}, {{2.0, 0.0}});
+  EXPECT_NEAR(ahead.x(), 3.0, 1e-12);
+  EXPECT_NEAR(ahead.y(), 0.0, 1e-12);
+  // The partner 2 m behind: the head turns alpha = 180 - 90 deg = pi / 2 to see the centre:
+  // gaze -beta1 alpha v = -4 (pi / 2) (1, 0), plus the attraction -3 (1, 0).
+  const Eigen::Vector2d behind = group_force(self, {1.0, 0.0}, {{-2.0, 0.0}});
+  EXPECT_NEAR(behind.x(), -2.0 * pi - 3.0, 1e-12);
+  EXPECT_NEAR(behind.y(), 0.0, 1e-12);
+  // A partner 0.6 m to the left, standing: the centre is 0.3 m away (no attraction) at 90 deg
+  // (no head turn); the bodies are 0.1 m apart, closer than d = 0.5 m: beta3 = 1 away from it.
+  const PedestrianState still{{0.0, 0.0}, {0.0, 0.0}, 0.25};
+  const Eigen::Vector2d close = group_force(still, {1.0, 0.0}, {{0.0, 0.6}});
+  EXPECT_NEAR(close.x(), 0.0, 1e-12);
+  EXPECT_NEAR(close.y(), -1.0, 1e-12);
+  // Three members: the centre of (0, 0), (2, 0), (2, 2) is (4/3, 2/3), 1.49 m away, beyond 1 m.
+  const Eigen::Vector2d three = group_force(self, {1.0, 0.0}, {{2.0, 0.0}, {2.0, 2.0}});
+  const Eigen::Vector2d c(4.0 / 3.0, 2.0 / 3.0);
+  EXPECT_NEAR(three.x(), 3.0 * c.normalized().x(), 1e-12);
+  EXPECT_NEAR(three.y(), 3.0 * c.normalized().y(), 1e-12);
+  // Alone: nothing. In social_force: its own term, counted in the total.
+  EXPECT_EQ(group_force(self, {1.0, 0.0}, {}), Eigen::Vector2d::Zero());
+  Surroundings around;
+  around.group = {{-2.0, 0.0}};
+  const SocialForce f = social_force(self, {10.0, 0.0}, 1.0, around);
+  EXPECT_NEAR(f.group.x(), -2.0 * pi - 3.0, 1e-12);
+  EXPECT_NEAR(f.total().x(), f.goal.x() + f.group.x(), 1e-12);
+}
+
 Scenario two_pedestrians_head_on() {
   Scenario s = testing::open_floor();
   s.robots[0].start_m = {0.0, -30.0};
