@@ -10,7 +10,7 @@ namespace {
 constexpr double kStaticCell_m = 1.0;
 constexpr double kStaticCellHalfDiagonal_m = 0.7071067811865476 * kStaticCell_m;
 // Cells of the walker and body grids; coarser when the points spread far.
-constexpr double kPointCell_m = 2.0;
+constexpr double kPointCell_m = 1.0;
 
 }  // namespace
 
@@ -96,11 +96,13 @@ void PedestrianNeighbours::update(const std::vector<PedestrianState>& walkers, c
   max_half_step_m_ = 0.0;
   max_walker_radius_m_ = 0.0;
   points_.clear();
+  ahead_.clear();
   for (const PedestrianState& w : walkers) {
     const Eigen::Vector2d half_step = 0.5 * step_time_s_ * w.velocity_mps;
     max_half_step_m_ = std::max(max_half_step_m_, half_step.norm());
     max_walker_radius_m_ = std::max(max_walker_radius_m_, w.radius_m);
     points_.push_back(w.position_m + half_step);
+    ahead_.push_back(w.position_m + step_time_s_ * w.velocity_mps);
   }
   walker_grid_.build(points_, kPointCell_m);
   max_body_radius_m_ = 0.0;
@@ -162,8 +164,7 @@ void PedestrianNeighbours::gather(size_t w, double height_m, const BodyGrid& gri
     const PedestrianState& other = walkers[static_cast<size_t>(k)];
     const double near_m = reach_m + other.radius_m;
     const double near2 = near_m * near_m;
-    if ((other.position_m - p).squaredNorm() > near2 &&
-        (other.position_m + step_time_s_ * other.velocity_mps - p).squaredNorm() > near2) {
+    if ((other.position_m - p).squaredNorm() > near2 && (ahead_[static_cast<size_t>(k)] - p).squaredNorm() > near2) {
       continue;
     }
     neighbour_walkers.push_back(k);

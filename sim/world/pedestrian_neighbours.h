@@ -90,6 +90,7 @@ class PedestrianNeighbours {
   double max_walker_radius_m_{0.0};
   double max_body_radius_m_{0.0};
   std::vector<Eigen::Vector2d> points_;  // scratch
+  std::vector<Eigen::Vector2d> ahead_;   // per walker: where it will be one step time ahead
   std::vector<int> found_;
   std::vector<int> scratch_statics_;
   std::vector<int> scratch_dynamics_;

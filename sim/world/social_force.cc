@@ -14,7 +14,17 @@ double view_weight(const Eigen::Vector2d& heading, const Eigen::Vector2d& toward
   const double cos_phi = p.view_half_angle_rad == SocialForceParams{}.view_half_angle_rad
                              ? kDefaultCos
                              : std::cos(p.view_half_angle_rad);
-  return heading.dot(toward) >= cos_phi * heading.norm() * toward.norm() ? 1.0 : p.behind_weight;
+  // heading . toward >= cos(phi) |heading| |toward|, squared where both sides are positive
+  // (phi > 90 deg: cos(phi) < 0, so a positive dot product is always in view).
+  const double dot = heading.dot(toward);
+  const double bound2 = cos_phi * cos_phi * heading.squaredNorm() * toward.squaredNorm();
+  bool in_view;
+  if (cos_phi < 0.0) {
+    in_view = dot >= 0.0 || dot * dot <= bound2;
+  } else {
+    in_view = dot >= 0.0 && dot * dot >= bound2;
+  }
+  return in_view ? 1.0 : p.behind_weight;
 }
 
 // Repulsion from a rectangle: exponential in the gap between the body's
