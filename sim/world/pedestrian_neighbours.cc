@@ -45,8 +45,10 @@ void PedestrianNeighbours::PointGrid::build(const std::vector<Eigen::Vector2d>& 
   };
   for (const Eigen::Vector2d& p : points) ++start_[cell_of(p) + 1];
   for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  std::vector<int> next(start_.begin(), start_.end() - 1);
-  for (size_t i = 0; i < points.size(); ++i) order_[static_cast<size_t>(next[cell_of(points[i])]++)] = static_cast<int>(i);
+  next_.assign(start_.begin(), start_.end() - 1);
+  for (size_t i = 0; i < points.size(); ++i) {
+    order_[static_cast<size_t>(next_[cell_of(points[i])]++)] = static_cast<int>(i);
+  }
 }
 
 void PedestrianNeighbours::PointGrid::collect(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m,

@@ -62,6 +62,7 @@ class PedestrianNeighbours {
     int ny_{0};
     std::vector<int> start_;  // per cell, into order_; nx * ny + 1 entries
     std::vector<int> order_;
+    std::vector<int> next_;   // build scratch: the next free slot of each cell
   };
   struct StaticBox {
     OrientedRect rect;

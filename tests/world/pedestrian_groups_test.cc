@@ -110,7 +110,9 @@ TEST(PedestrianNeighbours, MatchesABruteForceSearch) {
     return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
   };
   for (int i = 0; i < 400; ++i) {
-    walkers.push_back({{uniform(-30, 30), uniform(-30, 30)}, {uniform(-1.5, 1.5), uniform(-1.5, 1.5)}, uniform(0.2, 0.3)});
+    const Eigen::Vector2d position{uniform(-30, 30), uniform(-30, 30)};
+    const Eigen::Vector2d velocity{uniform(-1.5, 1.5), uniform(-1.5, 1.5)};
+    walkers.push_back({position, velocity, uniform(0.2, 0.3)});
   }
   std::vector<OrientedRect> boxes;
   std::vector<double> bottoms;
