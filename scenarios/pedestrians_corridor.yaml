@@ -2,8 +2,9 @@
 # 12 pairs (social force model with the group force) circulating the way
 # people keep right in a corridor: +x along its lower half, -x along its
 # upper half, round its ends; two robots traverse it in opposite directions,
-# each with the flow on its right. (Pedestrians walking both ways in every
-# lane, as this scene had before, stop the fleet controller's robots:
+# each with the flow on its right. (With pedestrians walking both ways in
+# every lane, as this scene had before, the fleet controller's robots get
+# through only since pedestrians step aside for robots, and slowly:
 # docs/scenarios.md "Built-in scenarios".)
 name: pedestrians_corridor
 description: A 6 m corridor, 12 pairs of pedestrians circulating keep-right, two robots traversing it

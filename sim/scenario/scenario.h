@@ -59,6 +59,7 @@ struct MovingObstacleSpec {
 struct PedestrianOptions {
   bool sees_robots{true};         // false: the oblivious crowd, robots do not repel it
   double personal_space_m{0.5};   // beyond the body: a pedestrian closer to a robot's hull intrudes
+  double robot_sidestep{5.0};     // SocialForceParams::robot_sidestep: 0 = Helbing and Molnar's plain potential
 };
 
 struct RobotSpec {

@@ -676,9 +676,13 @@ bool Parser::parse_motion(const MapFields& map) const {
 }
 
 void Parser::parse_pedestrians(const Field& field) {
-  const MapFields map(reader_, field, {"sees_robots", "personal_space_m"});
+  const MapFields map(reader_, field, {"sees_robots", "personal_space_m", "robot_sidestep"});
   if (auto f = map.get("sees_robots")) scenario_.pedestrians.sees_robots = reader_.boolean(*f);
   if (auto f = map.get("personal_space_m")) scenario_.pedestrians.personal_space_m = reader_.non_negative(*f);
+  if (auto f = map.get("robot_sidestep")) {
+    scenario_.pedestrians.robot_sidestep = reader_.non_negative(*f);
+    if (scenario_.pedestrians.robot_sidestep > 100.0) reader_.fail(*f, "at most 100");
+  }
 }
 
 const StaticClearance& Parser::static_clearance() {

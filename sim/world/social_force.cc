@@ -109,8 +109,17 @@ SocialForce social_force(const PedestrianState& self, const Eigen::Vector2d& goa
   for (const PedestrianState& other : around.pedestrians) {
     f.pedestrians += pedestrian_repulsion(self, other, heading, p);
   }
+  const double heading_norm = heading.norm();
   for (const OrientedRect& robot : around.robots) {
-    f.robots += rect_repulsion(self, robot, p.pedestrian_v0_m2ps2, p.pedestrian_sigma_m, heading, p, true);
+    const Eigen::Vector2d push =
+        rect_repulsion(self, robot, p.pedestrian_v0_m2ps2, p.pedestrian_sigma_m, heading, p, true);
+    f.robots += push;
+    // Keep right: the part of the push against the walking direction, turned to its right.
+    if (p.robot_sidestep > 0.0 && heading_norm > 1e-9) {
+      const Eigen::Vector2d e = heading / heading_norm;
+      const double frontal = std::max(0.0, -push.dot(e));
+      f.robots += p.robot_sidestep * frontal * Eigen::Vector2d(e.y(), -e.x());
+    }
   }
   for (const OrientedRect& wall : around.walls) {
     f.walls += rect_repulsion(self, wall, p.wall_u0_m2ps2, p.wall_r_m, heading, p, false);

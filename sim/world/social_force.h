@@ -9,8 +9,8 @@
 // (stretched along its step, so people anticipate where others walk), of the
 // ellipse's semi-minor axis less both bodies' radii (the model's pedestrians
 // are points; ours have a body). Robots repel with the pedestrian potential
-// of the gap to their hull (circular: a robot's step is not anticipated),
-// boxes and walls with the wall potential of the gap to their nearest point.
+// of the gap to their hull (circular: a robot's step is not anticipated) and
+// make a walker facing one step to its right (robot_sidestep, ours), boxes and walls with the wall potential of the gap to their nearest point.
 // Members of a group also feel the group force of Moussaid, Perozo, Garnier,
 // Helbing and Theraulaz (2010, "The walking behaviour of pedestrian social
 // groups and its impact on crowd dynamics", PLoS ONE 5(4): e10047): a gaze
@@ -39,6 +39,10 @@ struct SocialForceParams {
   double view_half_angle_rad{1.7453292519943295};  // phi = 100 deg
   double behind_weight{0.5};         // c: weight of what lies outside the field of view
   double max_speed_factor{1.3};      // speed cap: factor x desired speed
+  // Ours, not Helbing and Molnar's: a robot's push against the walking
+  // direction also pushes this many times as hard to the walker's right (it
+  // steps aside to pass on the right); 0: their plain potential.
+  double robot_sidestep{5.0};
   // Moussaid et al. 2010's group force.
   double group_gaze_beta1_per_s{4.0};            // beta1 [1/(s rad)]: gaze, times the head rotation and speed
   double group_attraction_beta2_mps2{3.0};       // beta2: pull to the centre of mass

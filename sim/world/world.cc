@@ -359,7 +359,8 @@ std::pair<size_t, size_t> World::group_of(size_t index) const {
 }
 
 void World::pedestrian_accelerations() {
-  const SocialForceParams params;
+  SocialForceParams params;
+  params.robot_sidestep = scenario_.pedestrians.robot_sidestep;
   if (!crowd_) {
     crowd_ = std::make_unique<Crowd>();
     std::vector<OrientedRect> rects;

@@ -132,5 +132,14 @@ TEST(PedestrianGroups, BadGroupsAreOneLineErrors) {
                6, "moving[0].group", "overlaps the static box");
 }
 
+TEST(PedestrianOptions, RobotSidestepDefaultsToFiveAndIsChecked) {
+  EXPECT_DOUBLE_EQ(parse_scenario(with_moving("  []\n"), "p.yaml").pedestrians.robot_sidestep, 5.0);
+  const Scenario plain = parse_scenario(with_moving("  []\npedestrians: {robot_sidestep: 0}\n"), "p.yaml");
+  EXPECT_DOUBLE_EQ(plain.pedestrians.robot_sidestep, 0.0);
+  expect_error(with_moving("  []\npedestrians: {robot_sidestep: -1}\n"), 6, "pedestrians.robot_sidestep", ">= 0");
+  expect_error(with_moving("  []\npedestrians: {robot_sidestep: 101}\n"), 6, "pedestrians.robot_sidestep",
+               "at most 100");
+}
+
 }  // namespace
 }  // namespace fleet::sim

@@ -67,6 +67,30 @@ TEST(SocialForce, AWall) {
   EXPECT_NEAR(g.walls.y(), g.walls.x(), 1e-12);
 }
 
+TEST(SocialForce, ARobotAheadPushesBackAndToTheRight) {
+  // A robot 2 m ahead (half-extent 1): gap 1 - 0.25 = 0.75 m, push V0 / sigma exp(-gap / sigma) =
+  // 7 exp(-2.5) back along -x; the walker heads +x, so robot_sidestep = 5 adds 5 x that to its
+  // right, -y.
+  const PedestrianState self{{0.0, 0.0}, {0.0, 0.0}, 0.25};
+  Surroundings around;
+  around.robots.push_back({{2.0, 0.0}, {1.0, 1.0}, 0.0});
+  const double push = 7.0 * std::exp(-2.5);
+  const SocialForce f = social_force(self, {10.0, 0.0}, 1.3, around);
+  EXPECT_NEAR(f.robots.x(), -push, 1e-12);
+  EXPECT_NEAR(f.robots.y(), -5.0 * push, 1e-12);
+  SocialForceParams plain;
+  plain.robot_sidestep = 0.0;
+  const SocialForce g = social_force(self, {10.0, 0.0}, 1.3, around, plain);
+  EXPECT_NEAR(g.robots.x(), -push, 1e-12);
+  EXPECT_NEAR(g.robots.y(), 0.0, 1e-12);
+  // A robot behind pushes forward, not against the walk: no side step (and weighs c = 0.5).
+  Surroundings behind;
+  behind.robots.push_back({{-2.0, 0.0}, {1.0, 1.0}, 0.0});
+  const SocialForce h = social_force(self, {10.0, 0.0}, 1.3, behind);
+  EXPECT_NEAR(h.robots.x(), 0.5 * push, 1e-12);
+  EXPECT_NEAR(h.robots.y(), 0.0, 1e-12);
+}
+
 TEST(SocialForce, SpeedIsCapped) {
   PedestrianState self{{0.0, 0.0}, {1.0, 0.0}, 0.25};
   integrate_pedestrian(self, {100.0, 0.0}, 1.0, 0.1);
