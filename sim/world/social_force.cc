@@ -14,7 +14,17 @@ double view_weight(const Eigen::Vector2d& heading, const Eigen::Vector2d& toward
   const double cos_phi = p.view_half_angle_rad == SocialForceParams{}.view_half_angle_rad
                              ? kDefaultCos
                              : std::cos(p.view_half_angle_rad);
-  return heading.dot(toward) >= cos_phi * heading.norm() * toward.norm() ? 1.0 : p.behind_weight;
+  // heading . toward >= cos(phi) |heading| |toward|, squared where both sides are positive
+  // (phi > 90 deg: cos(phi) < 0, so a positive dot product is always in view).
+  const double dot = heading.dot(toward);
+  const double bound2 = cos_phi * cos_phi * heading.squaredNorm() * toward.squaredNorm();
+  bool in_view;
+  if (cos_phi < 0.0) {
+    in_view = dot >= 0.0 || dot * dot <= bound2;
+  } else {
+    in_view = dot >= 0.0 && dot * dot >= bound2;
+  }
+  return in_view ? 1.0 : p.behind_weight;
 }
 
 // Repulsion from a rectangle: exponential in the gap between the body's
@@ -99,11 +109,50 @@ SocialForce social_force(const PedestrianState& self, const Eigen::Vector2d& goa
   for (const PedestrianState& other : around.pedestrians) {
     f.pedestrians += pedestrian_repulsion(self, other, heading, p);
   }
+  const double heading_norm = heading.norm();
   for (const OrientedRect& robot : around.robots) {
-    f.robots += rect_repulsion(self, robot, p.pedestrian_v0_m2ps2, p.pedestrian_sigma_m, heading, p, true);
+    const Eigen::Vector2d push =
+        rect_repulsion(self, robot, p.pedestrian_v0_m2ps2, p.pedestrian_sigma_m, heading, p, true);
+    f.robots += push;
+    // Keep right: the part of the push against the walking direction, turned to its right.
+    if (p.robot_sidestep > 0.0 && heading_norm > 1e-9) {
+      const Eigen::Vector2d e = heading / heading_norm;
+      const double frontal = std::max(0.0, -push.dot(e));
+      f.robots += p.robot_sidestep * frontal * Eigen::Vector2d(e.y(), -e.x());
+    }
   }
   for (const OrientedRect& wall : around.walls) {
     f.walls += rect_repulsion(self, wall, p.wall_u0_m2ps2, p.wall_r_m, heading, p, false);
+  }
+  if (!around.group.empty()) f.group = group_force(self, heading, around.group, p);
+  return f;
+}
+
+Eigen::Vector2d group_force(const PedestrianState& self, const Eigen::Vector2d& heading,
+                            const std::vector<Eigen::Vector2d>& others, const SocialForceParams& p) {
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  if (others.empty()) return f;
+  Eigen::Vector2d centre = self.position_m;
+  for (const Eigen::Vector2d& o : others) centre += o;
+  centre /= static_cast<double>(others.size() + 1);
+  const Eigen::Vector2d to_centre = centre - self.position_m;
+  const double centre_distance = to_centre.norm();
+  // Gaze: the head turns by alpha beyond the vision half-angle to keep the
+  // centre of mass in view; the discomfort slows the walker along its velocity.
+  if (heading.squaredNorm() > 1e-12 && centre_distance > 1e-9) {
+    const double cos_angle = std::clamp(heading.dot(to_centre) / (heading.norm() * centre_distance), -1.0, 1.0);
+    const double alpha = std::max(0.0, std::acos(cos_angle) - p.group_vision_half_angle_rad);
+    f -= p.group_gaze_beta1_per_s * alpha * self.velocity_mps;
+  }
+  // Attraction: beyond (N - 1) / 2 m of the centre of mass.
+  const double threshold_m = 0.5 * static_cast<double>(others.size());
+  if (centre_distance > threshold_m) f += p.group_attraction_beta2_mps2 * to_centre / centre_distance;
+  // Repulsion from members whose bodies come closer than d (same radius assumed).
+  const double too_close_m = 2.0 * self.radius_m + p.group_repulsion_gap_m;
+  for (const Eigen::Vector2d& o : others) {
+    const Eigen::Vector2d away = self.position_m - o;
+    const double d2 = away.squaredNorm();
+    if (d2 < too_close_m * too_close_m && d2 > 1e-24) f += p.group_repulsion_beta3_mps2 * away / std::sqrt(d2);
   }
   return f;
 }
