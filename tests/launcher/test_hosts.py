@@ -25,7 +25,9 @@ sys.path.insert(0, str(BUILD / "lcmtypes" / "python"))
 TAG = str(os.getpid())
 NAMESPACES = {"world": f"fw{TAG}", "a": f"fa{TAG}", "b": f"fb{TAG}"}
 SWITCH = f"fs{TAG}"
-URL = "udpm://239.255.76.67:7667?ttl=1"  # namespaces of our own: no other traffic there
+# Namespaces of our own: no other traffic there. recv_buf_size as the launcher sizes its own URLs:
+# without it the recorder drops frames in a lockstep burst (fleet-logcheck says so).
+URL = "udpm://239.255.76.67:7667?ttl=1&recv_buf_size=8388608"
 
 
 def sh(command):
@@ -85,7 +87,7 @@ class Hosts(unittest.TestCase):
 
     def tearDown(self):
         remove_hosts()
-        shutil.rmtree(self.tmp, ignore_errors=True)
+        if not os.environ.get("KEEP"): shutil.rmtree(self.tmp, ignore_errors=True)
 
     def fleet_in(self, ns, *args):
         return subprocess.Popen(["ip", "netns", "exec", ns, sys.executable, str(FLEET), *args],
