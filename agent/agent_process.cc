@@ -138,6 +138,7 @@ class AgentProcess {
       return;
     }
     if (command != nullptr) robot_lane_->publish(protocol::command_channel(options_.robot_id), command);
+    last_heard_us_ = common::monotonic_us();  // a slow controller's step is not the world's silence
   }
 
   AgentOptions options_;

@@ -153,6 +153,8 @@ class BatchAgentProcess {
     out.batch_first = first_;
     out.num_commands = static_cast<int32_t>(out.commands.size());
     lane_->publish(protocol::command_batch_channel(first_), &out);
+    // The world spoke when the batch came; the time spent computing 250 answers is not its silence.
+    last_heard_us_ = common::monotonic_us();
   }
 
   AgentOptions options_;

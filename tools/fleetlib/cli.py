@@ -201,6 +201,9 @@ def make_run_parser():
     parser.add_argument("--robots-per-agent", type=_positive_int, metavar="K",
                         help="each agent process drives K consecutive robots, with one batched "
                              "sensor and command message per tick (default 1: a process per robot)")
+    parser.add_argument("--deadline-ms", type=_positive_float, metavar="MS",
+                        help="lockstep: a robot whose command has not come within MS brakes for the "
+                             "tick (fleet-sim's default 250; raise it for slow or batched controllers)")
     parser.add_argument("--world-only", action="store_true",
                         help="start only logger + world; prints the agents' command line")
     parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",

@@ -269,6 +269,8 @@ class Run:
             argv += ["--max-time", f"{args.max_time:g}"]
         argv += scenario_overrides(args)
         argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
+        if getattr(args, "deadline_ms", None) is not None:
+            argv += ["--deadline-ms", f"{args.deadline_ms:g}"]
         if args.controller:
             argv += ["--controller", args.controller]
         replay = getattr(args, "replay", None)
