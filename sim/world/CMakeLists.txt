@@ -1,6 +1,7 @@
 # The ODE world and the pure pieces it is made of.
 add_library(fleet_world STATIC
   body_grid.cc
+  cell_table.cc
   contact_fault.cc
   contact_tracker.cc
   moving_path.cc
@@ -12,5 +13,5 @@ add_library(fleet_world STATIC
   world.cc
 )
 fleet_part_include(fleet_world sim)
-target_link_libraries(fleet_world PUBLIC fleet_geometry fleet_scenario fleet_protocol_types PkgConfig::EIGEN PkgConfig::ODE)
+target_link_libraries(fleet_world PUBLIC fleet_thread_pool fleet_geometry fleet_scenario fleet_protocol_types PkgConfig::EIGEN PkgConfig::ODE)
 fleet_warnings(fleet_world)

@@ -22,7 +22,7 @@ TEST(BodyGrid, EqualsBruteForceOverRandomScenes) {
       dynamics.push_back({{pos(random), pos(random)}, {1.0, 1.0}, yaw(random)});
       owners.push_back(i);
     }
-    BodyGrid dut(60.0, 60.0, 4.0);
+    BodyGrid dut({-60.0, -60.0}, 4.0);
     dut.set_static(statics);
     dut.set_dynamic(dynamics, owners);
     for (int self = 0; self < 30; ++self) {
@@ -36,8 +36,103 @@ TEST(BodyGrid, EqualsBruteForceOverRandomScenes) {
   }
 }
 
+// Brute force over everything: what every clearance query must equal.
+double brute_clearance(const std::vector<OrientedRect>& statics, const std::vector<OrientedRect>& dynamics,
+                       size_t self) {
+  double expected = std::numeric_limits<double>::infinity();
+  for (const auto& r : statics) expected = std::min(expected, rect_distance_m(dynamics[self], r));
+  for (size_t j = 0; j < dynamics.size(); ++j) {
+    if (j != self) expected = std::min(expected, rect_distance_m(dynamics[self], dynamics[j]));
+  }
+  return expected;
+}
+
+TEST(BodyGrid, MegametreArenaEqualsBruteForceAndHoldsOnlyOccupiedCells) {
+  // A 10^6 m arena: its four walls, a cluster of boxes in the middle and
+  // robots both among them and hundreds of kilometres away.
+  const double half = 5e5;
+  std::vector<OrientedRect> statics{{{0.0, half - 0.5}, {half, 0.5}, 0.0},
+                                    {{0.0, -half + 0.5}, {half, 0.5}, 0.0},
+                                    {{half - 0.5, 0.0}, {0.5, half}, 0.0},
+                                    {{-half + 0.5, 0.0}, {0.5, half}, 0.0}};
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> near(-90.0, 90.0);
+  std::uniform_real_distribution<double> far(-half + 5.0, half - 5.0);
+  std::uniform_real_distribution<double> yaw(-3.14, 3.14);
+  for (int i = 0; i < 120; ++i) statics.push_back({{near(random), near(random)}, {3.0, 3.0}, yaw(random)});
+  std::vector<OrientedRect> dynamics;
+  std::vector<int> owners;
+  for (int i = 0; i < 20; ++i) {
+    const bool away = i % 2 == 1;
+    dynamics.push_back({{away ? far(random) : near(random), away ? far(random) : near(random)}, {1.0, 1.0}, yaw(random)});
+    owners.push_back(i);
+  }
+  dynamics.push_back({{half - 3.0, 0.0}, {1.0, 1.0}, 0.0});  // beside a wall, far from the rest
+  owners.push_back(20);
+  BodyGrid dut({-half - 20.0, -half - 20.0}, 4.0);
+  dut.set_static(statics);
+  dut.set_dynamic(dynamics, owners);
+  EXPECT_LT(dut.filed_cells(), 2000);  // a dense grid would hold 6.25e10 cells
+  for (size_t self = 0; self < dynamics.size(); ++self) {
+    ASSERT_DOUBLE_EQ(dut.clearance_m(dynamics[self], static_cast<int>(self)), brute_clearance(statics, dynamics, self))
+        << "robot " << self;
+  }
+  EXPECT_NEAR(dut.clearance_m(dynamics.back(), 20), 1.0, 1e-9);  // its face at half - 2, the east wall's at half - 1
+  // Candidates: the boxes near a ray in the middle, the wall beside the last robot, nothing far out.
+  std::vector<int> near_statics;
+  std::vector<int> near_dynamics;
+  dut.candidates({half - 10.0, -5.0}, {half - 0.5, 5.0}, near_statics, near_dynamics);
+  EXPECT_EQ(near_statics, std::vector<int>{2});
+  EXPECT_EQ(near_dynamics, std::vector<int>{20});
+  dut.candidates({1e5, 1e5}, {1e5 + 10.0, 1e5 + 10.0}, near_statics, near_dynamics);
+  EXPECT_TRUE(near_statics.empty());
+}
+
+TEST(BodyGrid, QueriesWithTheirOwnScratchAgree) {
+  std::mt19937_64 random(9);
+  std::uniform_real_distribution<double> pos(-40.0, 40.0);
+  std::vector<OrientedRect> statics;
+  std::vector<OrientedRect> dynamics;
+  std::vector<int> owners;
+  for (int i = 0; i < 30; ++i) statics.push_back({{pos(random), pos(random)}, {2.0, 1.0}, 0.3});
+  for (int i = 0; i < 30; ++i) {
+    dynamics.push_back({{pos(random), pos(random)}, {1.0, 1.0}, 0.0});
+    owners.push_back(i);
+  }
+  BodyGrid dut({-60.0, -60.0}, 4.0);
+  dut.set_static(statics);
+  dut.set_dynamic(dynamics, owners);
+  BodyGrid::Scratch a;
+  BodyGrid::Scratch b;
+  std::vector<int> s1, d1, s2, d2;
+  for (int self = 0; self < 30; ++self) {
+    EXPECT_EQ(dut.clearance_m(dynamics[static_cast<size_t>(self)], self, a), dut.clearance_m(dynamics[static_cast<size_t>(self)], self));
+    const Eigen::Vector2d c = dynamics[static_cast<size_t>(self)].center_m;
+    dut.candidates(c - Eigen::Vector2d(6.0, 6.0), c + Eigen::Vector2d(6.0, 6.0), s1, d1, b);
+    dut.candidates(c - Eigen::Vector2d(6.0, 6.0), c + Eigen::Vector2d(6.0, 6.0), s2, d2);
+    EXPECT_EQ(s1, s2);
+    EXPECT_EQ(d1, d2);
+  }
+}
+
+TEST(BodyGrid, RefilingForgetsWhereBodiesWere) {
+  BodyGrid dut({-10.0, -10.0}, 4.0);
+  dut.set_static({});
+  std::vector<int> statics;
+  std::vector<int> dynamics;
+  for (int step = 0; step < 100; ++step) {
+    // One body walking 1 km east: only its current cells are held.
+    dut.set_dynamic({{{10.0 * step, 0.0}, {1.0, 1.0}, 0.0}}, {0});
+    EXPECT_LE(dut.filed_cells(), 4);
+    dut.candidates({10.0 * step - 1.0, -1.0}, {10.0 * step + 1.0, 1.0}, statics, dynamics);
+    EXPECT_EQ(dynamics, std::vector<int>{0});
+    dut.candidates({10.0 * step - 30.0, -1.0}, {10.0 * step - 20.0, 1.0}, statics, dynamics);
+    EXPECT_TRUE(dynamics.empty());
+  }
+}
+
 TEST(BodyGrid, NothingElseIsInfinity) {
-  BodyGrid dut(10.0, 10.0, 4.0);
+  BodyGrid dut({-10.0, -10.0}, 4.0);
   dut.set_static({});
   dut.set_dynamic({{{0.0, 0.0}, {1.0, 1.0}, 0.0}}, {0});
   EXPECT_EQ(dut.clearance_m({{0.0, 0.0}, {1.0, 1.0}, 0.0}, 0), std::numeric_limits<double>::infinity());
