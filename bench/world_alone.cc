@@ -24,8 +24,33 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks) {
-  World world(scenario);
+namespace {
+
+// What a controller sees of robot i this tick.
+void observe(const Scenario& scenario, const RobotPose& pose, const std::vector<RayHit>& hits, int i,
+             agent::Observation& obs) {
+  const double c = std::cos(pose.yaw_rad);
+  const double s = std::sin(pose.yaw_rad);
+  obs.x_m = pose.position_m.x();
+  obs.y_m = pose.position_m.y();
+  obs.yaw_rad = pose.yaw_rad;
+  obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
+  obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
+  obs.yaw_rate_radps = pose.yaw_rate_radps;
+  obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
+  obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
+  obs.rays.resize(hits.size());
+  for (size_t k = 0; k < hits.size(); ++k) {
+    obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
+                   hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
+  }
+}
+
+}  // namespace
+
+BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks,
+                              int threads) {
+  World world(scenario, threads);
   const int n = world.robot_count();
   agent::ControllerParams params;
   params.control_dt_s = world.dt_s();
@@ -36,41 +61,36 @@ BenchResult bench_world_alone(const Scenario& scenario, const std::string& contr
     metrics.emplace_back(scenario.robots[static_cast<size_t>(i)].start_m, scenario.robots[static_cast<size_t>(i)].goal_m,
                          StuckRule{});
   }
-  std::vector<RayHit> hits;
-  agent::Observation obs;
+  std::vector<std::vector<RayHit>> hits;
+  std::vector<agent::Observation> observations(static_cast<size_t>(n));
+  std::vector<agent::Command> commands(static_cast<size_t>(n));
+  std::vector<double> clearances;
   const auto start = std::chrono::steady_clock::now();
   for (int64_t t = 0; t < ticks; ++t) {
+    world.cast_rays_all(hits);
+    world.pool().for_each(n, [&](int i, int) {
+      agent::Observation& obs = observations[static_cast<size_t>(i)];
+      observe(scenario, world.robot_pose(i), hits[static_cast<size_t>(i)], i, obs);
+      commands[static_cast<size_t>(i)] = controllers[static_cast<size_t>(i)]->step(obs);
+    });
     for (int i = 0; i < n; ++i) {
-      const RobotPose pose = world.robot_pose(i);
-      world.cast_rays(i, hits);
-      const double c = std::cos(pose.yaw_rad);
-      const double s = std::sin(pose.yaw_rad);
-      obs.x_m = pose.position_m.x();
-      obs.y_m = pose.position_m.y();
-      obs.yaw_rad = pose.yaw_rad;
-      obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
-      obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
-      obs.yaw_rate_radps = pose.yaw_rate_radps;
-      obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
-      obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
-      obs.rays.resize(hits.size());
-      for (size_t k = 0; k < hits.size(); ++k) {
-        obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
-                       hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
-      }
-      const agent::Command cmd = controllers[static_cast<size_t>(i)]->step(obs);
+      const agent::Command& cmd = commands[static_cast<size_t>(i)];
       world.set_robot_input(i, {cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping});
     }
     world.step();
     for (const Collision& col : world.collisions()) {
       metrics[static_cast<size_t>(col.robot_id)].on_collision(col.other.kind, col.at_fault);
     }
-    for (int i = 0; i < n; ++i) {
-      metrics[static_cast<size_t>(i)].on_moved(world.robot_pose(i).position_m, world.sim_time_s());
-      metrics[static_cast<size_t>(i)].on_clearance(world.clearance_m(i));
-    }
+    world.clearance_all(clearances);
+    world.pool().for_each(n, [&](int i, int) {
+      RobotMetrics& m = metrics[static_cast<size_t>(i)];
+      m.on_moved(world.robot_pose(i).position_m, world.sim_time_s());
+      m.on_clearance(clearances[static_cast<size_t>(i)]);
+    });
   }
-  return {n, ticks, seconds_since(start)};
+  BenchResult result{n, ticks, seconds_since(start), {}};
+  for (int i = 0; i < n; ++i) result.final_poses.push_back(world.robot_pose(i));
+  return result;
 }
 
 namespace {
@@ -168,7 +188,7 @@ BenchResult bench_bare_ode(const Scenario& scenario, int64_t ticks) {
   dJointGroupDestroy(w.contacts);
   dWorldDestroy(w.world);
   dCloseODE();
-  return {static_cast<int>(robots.size()), ticks, wall};
+  return {static_cast<int>(robots.size()), ticks, wall, {}};
 }
 
 }  // namespace fleet::bench

@@ -10,6 +10,7 @@
 #include "bench/world_alone.h"
 #include "common/cli.h"
 #include "common/process_stats.h"
+#include "common/thread_pool.h"
 #include "common/stop_flag.h"
 #include "protocol/lcm_connection.h"
 #include "sim/runner/world_process.h"
@@ -42,6 +43,7 @@ struct Flags {
   std::optional<double> obstacle_speed_mps;
   std::optional<std::string> moving_kind;
   int64_t ticks{600};
+  int threads{fleet::common::default_thread_count()};
   fleet::sim::ProcessOptions process;
 };
 
@@ -100,6 +102,10 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "(a pedestrian)")
       ->type_name("K")->check(CLI::IsMember({"blind", "static_aware", "social_force"}));
   app.add_option("--ticks", f.ticks, "--bench: ticks to step")->type_name("T")->check(fleet::common::above(0));
+  app.add_option("--threads", f.threads,
+                 "--bench: threads for the world's per-robot work (rays, clearances, metrics) and the "
+                 "in-process controllers; 1 is the serial loop, results are the same for any N")
+      ->type_name("N")->check(fleet::common::within(1, 64));
 }
 
 int list_scenarios(const std::string& dir) {
@@ -127,7 +133,7 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
   const int64_t ticks = flags.ticks;
   fleet::sim::Scenario scenario = arena;
   fleet::sim::set_moving_count(scenario, static_cast<int>(scenario.moving.size()) + moving, scenario.seed);
-  const auto ours = fleet::bench::bench_world_alone(scenario, flags.process.controller, ticks);
+  const auto ours = fleet::bench::bench_world_alone(scenario, flags.process.controller, ticks, flags.threads);
   const double world_rss_mb = fleet::common::peak_rss_mb();
   const auto bare = fleet::bench::bench_bare_ode(scenario, ticks);
   const double dt = scenario.stepping.dt_s;
@@ -136,6 +142,8 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
       {"static_boxes", scenario.boxes.size()},
       {"moving", scenario.moving.size()},
       {"ticks", ticks},
+      {"threads", flags.threads},
+      {"arena_m", {scenario.arena.size_x_m, scenario.arena.size_y_m}},
       {"ticks_per_s", ours.ticks_per_s()},
       {"rtf", ours.ticks_per_s() * dt},
       {"bare_ode_ticks_per_s", bare.ticks_per_s()},

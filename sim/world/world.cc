@@ -85,20 +85,23 @@ bool drove_in(dGeomID geom, const dContact* contact, int n, double sign) {
 RobotInput brake_input() { return {0.0, 0.0, kBrakeDamping}; }
 
 struct World::Ode {
-  Ode() {
+  explicit Ode(int ray_count) {
     dInitODE2(0);
     world = dWorldCreate();
     space = dHashSpaceCreate(nullptr);
     dHashSpaceSetLevels(space, -1, 9);
     contacts = dJointGroupCreate(0);
-    ray = dCreateRay(nullptr, 1.0);
-    dGeomSetCategoryBits(ray, kCatRay);
-    dGeomSetCollideBits(ray, kCatStatic | kCatMoving | kCatRobot);
-    dGeomRaySetClosestHit(ray, 1);
+    for (int i = 0; i < ray_count; ++i) {
+      dGeomID ray = dCreateRay(nullptr, 1.0);
+      dGeomSetCategoryBits(ray, kCatRay);
+      dGeomSetCollideBits(ray, kCatStatic | kCatMoving | kCatRobot);
+      dGeomRaySetClosestHit(ray, 1);
+      rays.push_back(ray);
+    }
   }
   ~Ode() {
     for (dGeomID geom : loose_geoms) dGeomDestroy(geom);
-    dGeomDestroy(ray);
+    for (dGeomID ray : rays) dGeomDestroy(ray);
     dJointGroupDestroy(contacts);
     dSpaceDestroy(space);  // destroys the geoms it holds
     dWorldDestroy(world);
@@ -110,7 +113,7 @@ struct World::Ode {
   dWorldID world{};
   dSpaceID space{};
   dJointGroupID contacts{};
-  dGeomID ray{};
+  std::vector<dGeomID> rays;          // one per query thread
   std::vector<dGeomID> loose_geoms;  // in no space: the floor and the static boxes
 };
 
@@ -137,8 +140,13 @@ struct World::Moving {
   Eigen::Vector2d acceleration_mps2{Eigen::Vector2d::Zero()};
 };
 
-World::World(const Scenario& scenario)
-    : scenario_(scenario), dt_s_(scenario.stepping.dt_s), ode_(std::make_unique<Ode>()) {
+World::World(const Scenario& scenario, int threads)
+    : scenario_(scenario),
+      dt_s_(scenario.stepping.dt_s),
+      ode_(std::make_unique<Ode>(std::max(1, threads))),
+      pool_(threads),
+      probes_(static_cast<size_t>(pool_.size())) {
+  for (size_t i = 0; i < probes_.size(); ++i) probes_[i].ray = ode_->rays[i];
   dWorldSetGravity(ode_->world, 0.0, 0.0, -9.81);
   dWorldSetERP(ode_->world, 0.2);
   dWorldSetCFM(ode_->world, 1e-5);
@@ -241,9 +249,11 @@ World::World(const Scenario& scenario)
     robots_.push_back(r);
   }
 
-  // The grid reaches past the arena so robots pushed outside are still covered.
-  constexpr double kMargin = 20.0;
-  grid_ = std::make_unique<BodyGrid>(0.5 * arena.size_x_m + kMargin, 0.5 * arena.size_y_m + kMargin, 4.0);
+  // Sparse 4 m cells (the arena's size costs nothing), aligned as the dense
+  // grid of earlier versions was: 20 m outside the arena's corner.
+  constexpr double kAlignment_m = 20.0;
+  grid_ = std::make_unique<BodyGrid>(
+      Eigen::Vector2d(-0.5 * arena.size_x_m - kAlignment_m, -0.5 * arena.size_y_m - kAlignment_m), 4.0);
   std::vector<OrientedRect> static_rects;
   for (const BodySnapshot& b : statics_) {
     static_rects.push_back({b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad});
@@ -447,7 +457,12 @@ void World::step() {
     }
   }
   collisions_ = contacts_.end_tick();
+  // Quick step reorders constraints with ODE's one process-wide random
+  // generator: each world keeps its own state of it, so worlds stepped side
+  // by side in one process (tests, benchmarks) are each as if alone.
+  dRandSetSeed(ode_rand_seed_);
   dWorldQuickStep(ode_->world, dt_s_);
+  ode_rand_seed_ = dRandGetSeed();
   dJointGroupEmpty(ode_->contacts);
   // Hold robots upright on the floor: keep yaw and planar motion only (as ODE's
   // plane-2D demo does after its joint), whatever hit them.
@@ -473,6 +488,33 @@ RobotPose World::robot_pose(int robot_id) const {
 }
 
 void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
+  cast_rays_with(robot_id, hits, probes_[0]);
+}
+
+void World::settle_geoms() const {
+  for (dGeomID geom : dynamic_geoms_) dGeomGetPosition(geom);
+  for (dGeomID geom : static_geoms_) dGeomGetPosition(geom);
+}
+
+void World::cast_rays_all(std::vector<std::vector<RayHit>>& hits) {
+  hits.resize(robots_.size());
+  if (pool_.size() > 1) settle_geoms();
+  pool_.for_each(robot_count(), [&](int i, int worker) {
+    cast_rays_with(i, hits[static_cast<size_t>(i)], probes_[static_cast<size_t>(worker)]);
+  });
+}
+
+void World::clearance_all(std::vector<double>& clearances) const {
+  clearances.resize(robots_.size());
+  pool_.for_each(robot_count(), [&](int i, int worker) {
+    const Robot& self = robots_[static_cast<size_t>(i)];
+    const RobotPose pose = robot_pose(i);
+    clearances[static_cast<size_t>(i)] = grid_->clearance_m(
+        {pose.position_m, self.half_extents_m.head<2>(), pose.yaw_rad}, i, probes_[static_cast<size_t>(worker)].scratch);
+  });
+}
+
+void World::cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe) const {
   const Robot& r = robots_.at(static_cast<size_t>(robot_id));
   const auto& rays = scenario_.sensors.rays;
   hits.resize(rays.size());
@@ -486,20 +528,20 @@ void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
     const Eigen::Vector2d to = from + reach * Eigen::Vector2d(std::cos(a), std::sin(a));
     RayHit& best = hits[i];
     best = {reach, false, {}};
-    dGeomRaySetLength(ode_->ray, reach);
-    dGeomRaySet(ode_->ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
-    grid_->candidates(from.cwiseMin(to), from.cwiseMax(to), near_statics_, near_dynamics_);
+    dGeomRaySetLength(probe.ray, reach);
+    dGeomRaySet(probe.ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
+    grid_->candidates(from.cwiseMin(to), from.cwiseMax(to), probe.statics, probe.dynamics, probe.scratch);
     double distance_m = 0.0;
-    for (int k : near_statics_) {
+    for (int k : probe.statics) {
       const dGeomID geom = static_geoms_[static_cast<size_t>(k)];
-      if (ray_hits(ode_->ray, geom, &distance_m) && distance_m < best.range_m) {
+      if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
         best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
       }
     }
-    for (int k : near_dynamics_) {
+    for (int k : probe.dynamics) {
       const dGeomID geom = dynamic_geoms_[static_cast<size_t>(k)];
       if (geom == r.geom) continue;  // a robot's rays never hit itself
-      if (ray_hits(ode_->ray, geom, &distance_m) && distance_m < best.range_m) {
+      if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
         best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
       }
     }

@@ -8,10 +8,17 @@
 //   -> file the moved bodies in the grid.
 // Sensing (cast_rays) and clearance are queries between steps.
 //
+// Threads: a World made with threads > 1 owns a pool (common/thread_pool.h)
+// and answers the per-robot queries for every robot at once on it
+// (cast_rays_all, clearance_all): each worker has its own ray geom and grid
+// scratch, each robot's answer is written at its index, so the results are
+// the same bits as the serial loop's. The step itself stays serial.
+//
 // Broad phase: robots live in an ODE hash space (their contacts with each
 // other); static boxes, moving obstacles and pedestrians are in no space but
 // in a BodyGrid, which finds the candidates of every ray and of every contact
-// of a robot with them, so neither grows with the number of bodies.
+// of a robot with them, so neither grows with the number of bodies. Both are
+// sparse: nothing in the world is sized by the arena's area.
 #pragma once
 
 #include <memory>
@@ -21,6 +28,7 @@
 #include <Eigen/Core>
 
 #include "sim/scenario/scenario.h"
+#include "common/thread_pool.h"
 #include "sim/world/body_tag.h"
 #include "sim/world/body_grid.h"
 #include "sim/world/contact_tracker.h"
@@ -70,7 +78,8 @@ inline constexpr double kRobotAngularDamping = 1.5;
 
 class World {
  public:
-  explicit World(const Scenario& scenario);
+  // `threads` >= 1 workers for the *_all queries (1: no thread is started).
+  explicit World(const Scenario& scenario, int threads = 1);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -89,6 +98,14 @@ class World {
   void cast_rays(int robot_id, std::vector<RayHit>& hits);
   // Smallest distance from the robot's hull to any other body, seen from above.
   double clearance_m(int robot_id) const;
+  // cast_rays and clearance_m of every robot, on the world's threads:
+  // hits[i] and clearances[i] are robot i's (resized to robot_count()).
+  void cast_rays_all(std::vector<std::vector<RayHit>>& hits);
+  void clearance_all(std::vector<double>& clearances) const;
+  // The world's pool, for a caller's own per-robot work between steps (a
+  // job must write only its own index's results).
+  common::ThreadPool& pool() const { return pool_; }
+  int threads() const { return pool_.size(); }
   // Collisions that began in the last step.
   const std::vector<Collision>& collisions() const { return collisions_; }
 
@@ -107,6 +124,13 @@ class World {
   struct Ode;
   struct Robot;
   struct Moving;
+  // What one query thread works with.
+  struct Probe {
+    dxGeom* ray{};
+    BodyGrid::Scratch scratch;
+    std::vector<int> statics;
+    std::vector<int> dynamics;
+  };
 
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void on_near(dxGeom* o1, dxGeom* o2);
@@ -115,10 +139,15 @@ class World {
   // Whether moving obstacle `index`'s next step would run into another moving obstacle.
   bool moving_blocked(size_t index);
   void pedestrian_accelerations();
+  void cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe) const;
+  // Brings every geom's cached pose up to date, so that queries on several
+  // threads only read ODE's geoms (dCollide updates a stale one in place).
+  void settle_geoms() const;
 
   Scenario scenario_;
   double dt_s_;
   double sim_time_s_{0.0};
+  unsigned long ode_rand_seed_{0};  // ODE's generator as this world left it (0: as ODE starts)
   std::unique_ptr<Ode> ode_;
   std::vector<BodyTag> tags_;  // geom data points into this: reserved up front, never reallocated
   std::vector<Robot> robots_;
@@ -134,6 +163,8 @@ class World {
   std::vector<int> dynamic_owners_;
   std::vector<int> near_statics_;            // query scratch, reused
   std::vector<int> near_dynamics_;
+  mutable common::ThreadPool pool_;
+  mutable std::vector<Probe> probes_;  // one per worker of pool_
   ContactTracker contacts_;  // episodes end after 0.5 s apart at 60 Hz
   std::vector<Collision> collisions_;
 };
