@@ -123,6 +123,41 @@ class PureParts(unittest.TestCase):
         doc["pedestrians_1000_rtf"] = 19.0
         self.assertFalse({n: m for n, _, m in bench.evaluate_targets(doc)}[name])
 
+    def test_arena_figures_are_the_large_arena_memory_and_speed_ratio(self):
+        small = {"ticks_per_s": 1000.0, "peak_rss_mb": 7.5}
+        large = {"ticks_per_s": 900.0, "peak_rss_mb": 7.7}
+        figures = bench.arena_figures(small, large)
+        self.assertEqual(figures["arena_1e6_rss_mb"], 7.7)
+        self.assertEqual(figures["arena_1e6_vs_240"], 0.9)
+        self.assertIsNone(bench.arena_figures(None, large)["arena_1e6_vs_240"])
+        doc = sample_document()
+        rss = "world alone, 10^6 m arena, 10 robots, 120 boxes < 50 MB"
+        speed = "10^6 m arena ticks/s within 20% of the 240 m arena's"
+        self.assertIsNone({n: m for n, _, m in bench.evaluate_targets(doc)}[rss])
+        doc.update(figures)
+        results = {n: m for n, _, m in bench.evaluate_targets(doc)}
+        self.assertTrue(results[rss])
+        self.assertTrue(results[speed])
+        doc["arena_1e6_vs_240"] = 0.79
+        doc["arena_1e6_rss_mb"] = 300.0
+        results = {n: m for n, _, m in bench.evaluate_targets(doc)}
+        self.assertFalse(results[rss])
+        self.assertFalse(results[speed])
+        self.assertIn("sparse world", "\n".join(bench.format_report(doc)))
+
+    def test_thread_figures_are_both_rtfs_and_the_speedup(self):
+        figures = bench.threads_figures({"rtf": 2.0}, {"rtf": 3.5})
+        self.assertEqual(figures, {"world_alone_1000_rtf_1_thread": 2.0,
+                                   "world_alone_1000_rtf_2_threads": 3.5,
+                                   "world_alone_1000_threads_speedup": 1.75})
+        doc = sample_document()
+        doc.update(figures)
+        name = "world alone N=1000, 2 threads >= 4x real time"
+        self.assertFalse({n: m for n, _, m in bench.evaluate_targets(doc)}[name])
+        doc["world_alone_1000_rtf_2_threads"] = 4.0
+        self.assertTrue({n: m for n, _, m in bench.evaluate_targets(doc)}[name])
+        self.assertIn("speed-up 1.75", "\n".join(bench.format_report(doc)))
+
     def test_report_puts_each_figure_next_to_its_baseline(self):
         text = "\n".join(bench.format_report(sample_document()))
         self.assertIn("bare ticks/s", text)
@@ -204,6 +239,9 @@ class RealQuickBench(unittest.TestCase):
         for key in ("fps_raw", "fps_encoded"):
             self.assert_positive(doc["render"][key], f"render.{key}")
         for key in ("pedestrians_1000_rtf", "pedestrians_1000_vs_blind"):
+            self.assert_positive(self.doc[key], key)
+        for key in ("arena_1e6_rss_mb", "arena_1e6_vs_240", "world_alone_1000_rtf_1_thread",
+                    "world_alone_1000_rtf_2_threads"):
             self.assert_positive(self.doc[key], key)
         for key in ("world_rss_mb_1000", "agent_rss_mb"):
             self.assert_positive(doc["memory"][key], f"memory.{key}")

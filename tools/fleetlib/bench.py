@@ -17,6 +17,17 @@ MEMORY_ROBOTS = 1000  # the world's memory target is at N = 1000
 # of the social force model.
 PEDESTRIAN_SCENES = ("pedestrians_1000", "pedestrians_1000_blind")
 PEDESTRIAN_RTF_TARGET = 20.0
+# The sparse world: the same 120 cubes and 10 robots in a 240 m and a 10^6 m arena (both with
+# walls, tools/bench/scenes/), world alone with the thesis controller in-process (the fleet
+# controller's own maps, ~5 MB a robot whatever the arena, would hide the world's memory).
+ARENA_SCENES = ("arena_240", "arena_1e6")
+ARENA_RSS_TARGET_MB = 50.0
+ARENA_SPEED_TOLERANCE = 0.2  # the 10^6 m arena within 20 % of the 240 m one's ticks/s
+# Both cores for the world: N = 1000 on the thesis arena (20 moving), thesis controller, with
+# fleet-sim --bench --threads 1 and 2.
+THREADS_ROBOTS = 1000
+THREADS_RTF_TARGET = 4.0
+SCENE_CONTROLLER = "thesis"
 
 
 class Plan:
@@ -38,6 +49,8 @@ class Plan:
         if quick:
             self.lockstep_max_time_s = {1: 10.0, 10: 3.0}
         self.pedestrian_ticks = 300 if quick else 1200
+        self.arena_ticks = 600 if quick else 3000
+        self.threads_ticks = 30 if quick else 600
         self.render_agents = 10
         self.render_size = "1280x720"
 
@@ -167,6 +180,28 @@ def pedestrian_figures(social, blind):
             "pedestrians_1000_vs_blind": ratio}
 
 
+def arena_figures(small, large):
+    """bench.json's sparse-world keys from the arena_240 and arena_1e6 rows (world_row); None
+    when a row is missing."""
+    ratio = None
+    if small and large and small["ticks_per_s"]:
+        ratio = round(large["ticks_per_s"] / small["ticks_per_s"], 3)
+    return {"arena_1e6_rss_mb": round(large["peak_rss_mb"], 2) if large and large.get("peak_rss_mb") else None,
+            "arena_240_rss_mb": round(small["peak_rss_mb"], 2) if small and small.get("peak_rss_mb") else None,
+            "arena_1e6_ticks_per_s": round(large["ticks_per_s"], 1) if large else None,
+            "arena_240_ticks_per_s": round(small["ticks_per_s"], 1) if small else None,
+            "arena_1e6_vs_240": ratio}
+
+
+def threads_figures(one, two):
+    """bench.json's thread keys from the N = 1000 rows with --threads 1 and 2 (world_row)."""
+    rtf1 = one["rtf"] if one else None
+    rtf2 = two["rtf"] if two else None
+    return {"world_alone_1000_rtf_1_thread": round(rtf1, 3) if rtf1 else None,
+            "world_alone_1000_rtf_2_threads": round(rtf2, 3) if rtf2 else None,
+            "world_alone_1000_threads_speedup": round(rtf2 / rtf1, 3) if rtf1 and rtf2 else None}
+
+
 def _row(rows, key, count):
     for row in rows:
         if row.get(key) == count:
@@ -213,6 +248,12 @@ def evaluate_targets(doc):
     add("one agent < 10 MB", memory.get("agent_rss_mb"), 10.0, False, " MB")
     add(f"world alone, 1000 pedestrians, 120 boxes, 10 robots >= {PEDESTRIAN_RTF_TARGET:g}x real time",
         doc.get("pedestrians_1000_rtf"), PEDESTRIAN_RTF_TARGET, True, "x")
+    add(f"world alone, 10^6 m arena, 10 robots, 120 boxes < {ARENA_RSS_TARGET_MB:g} MB",
+        doc.get("arena_1e6_rss_mb"), ARENA_RSS_TARGET_MB, False, " MB")
+    add(f"10^6 m arena ticks/s within {ARENA_SPEED_TOLERANCE:.0%} of the 240 m arena's",
+        doc.get("arena_1e6_vs_240"), 1.0 - ARENA_SPEED_TOLERANCE, True, "x")
+    add(f"world alone N={THREADS_ROBOTS}, 2 threads >= {THREADS_RTF_TARGET:g}x real time",
+        doc.get("world_alone_1000_rtf_2_threads"), THREADS_RTF_TARGET, True, "x")
     return results
 
 
@@ -287,6 +328,18 @@ def format_report(doc):
                      f"{_num(doc['pedestrians_1000_rtf'])}x real time, "
                      f"{_num(doc.get('pedestrians_1000_blind_rtf'))}x with blind walkers "
                      f"instead (ratio {_num(doc.get('pedestrians_1000_vs_blind'), 3)})")
+    if doc.get("arena_1e6_vs_240") is not None or doc.get("arena_1e6_rss_mb") is not None:
+        lines.append(f"sparse world (world alone, 120 cubes, 10 robots, thesis controller): "
+                     f"10^6 m arena {_num(doc.get('arena_1e6_ticks_per_s'))} ticks/s, "
+                     f"{_num(doc.get('arena_1e6_rss_mb'))} MB; 240 m arena "
+                     f"{_num(doc.get('arena_240_ticks_per_s'))} ticks/s, "
+                     f"{_num(doc.get('arena_240_rss_mb'))} MB (ratio "
+                     f"{_num(doc.get('arena_1e6_vs_240'), 3)})")
+    if doc.get("world_alone_1000_rtf_2_threads") is not None:
+        lines.append(f"threads (world alone N={THREADS_ROBOTS}, thesis controller): "
+                     f"{_num(doc.get('world_alone_1000_rtf_1_thread'))}x real time on 1 thread, "
+                     f"{_num(doc.get('world_alone_1000_rtf_2_threads'))}x on 2 (speed-up "
+                     f"{_num(doc.get('world_alone_1000_threads_speedup'), 3)})")
     lines += ["", "targets:"]
     for name, measured, met in evaluate_targets(doc):
         mark = {True: "met    ", False: "NOT MET", None: "-      "}[met]

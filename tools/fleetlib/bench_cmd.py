@@ -175,6 +175,34 @@ def measure_pedestrian_scene(runner, name, ticks):
     return bench.world_row(bench.parse_json_line(stdout, f"fleet-sim --bench {name}"))
 
 
+def measure_arena_scene(runner, name, ticks):
+    """The world alone in tools/bench/scenes/<name>.yaml (bench.ARENA_SCENES), one thread, its
+    own peak RSS."""
+    sim = runner.paths.require(runner.paths.sim_exe)
+    scene = runner.paths.root / "tools" / "bench" / "scenes" / f"{name}.yaml"
+    if not scene.is_file():
+        raise FleetError(f"bench: the scene {scene} is missing")
+    stdout, _, _ = runner.run(
+        f"fleet-sim --bench {name}",
+        [sim, "--bench", "--scenario", str(scene), "--moving", "0", "--ticks", str(ticks),
+         "--controller", bench.SCENE_CONTROLLER, "--threads", "1"],
+        WORLD_TIMEOUT_S, f"{name}.log", fresh_rss=True)
+    return bench.world_row(bench.parse_json_line(stdout, f"fleet-sim --bench {name}"))
+
+
+def measure_world_threads(runner, threads, ticks):
+    """The world alone at N = bench.THREADS_ROBOTS on the thesis arena with --threads."""
+    sim = runner.paths.require(runner.paths.sim_exe)
+    scenario = runner.paths.resolve_scenario(bench.SCENARIO)
+    robots = bench.THREADS_ROBOTS
+    stdout, _, _ = runner.run(
+        f"fleet-sim --bench --agents {robots} --threads {threads}",
+        [sim, "--bench", "--scenario", str(scenario), "--agents", str(robots), "--ticks", str(ticks),
+         "--controller", bench.SCENE_CONTROLLER, "--threads", str(threads)],
+        WORLD_TIMEOUT_S, f"world_{robots}_threads_{threads}.log", fresh_rss=True)
+    return bench.world_row(bench.parse_json_line(stdout, "fleet-sim --bench --threads"))
+
+
 def launcher_has_lanes(runner):
     """Whether `tools/fleet run` takes --lanes (robot channels spread over UDP ports)."""
     result = subprocess.run([sys.executable, str(runner.paths.root / "tools" / "fleet"), "run",
@@ -368,10 +396,18 @@ class Bench:
                                       plan.pedestrian_ticks)
                          for name in bench.PEDESTRIAN_SCENES)
         pedestrians = bench.pedestrian_figures(social, blind)
+        small, large = (self.attempt(f"world alone, {name}, {plan.arena_ticks} ticks",
+                                     measure_arena_scene, runner, name, plan.arena_ticks)
+                        for name in bench.ARENA_SCENES)
+        one, two = (self.attempt(f"world alone, {bench.THREADS_ROBOTS} robots, {threads} "
+                                 f"thread(s), {plan.threads_ticks} ticks",
+                                 measure_world_threads, runner, threads, plan.threads_ticks)
+                    for threads in (1, 2))
+        sparse = {**bench.arena_figures(small, large), **bench.threads_figures(one, two)}
         memory = {"world_rss_mb_1000": memory_row["peak_rss_mb"] if memory_row else None,
                   "agent_rss_mb": processes.get("agent_rss_mb"),
                   "world_rss_mb_lockstep_1": processes.get("world_rss_mb_lockstep_1")}
-        extra = {**pedestrians,
+        extra = {**pedestrians, **sparse,
                  "mode": plan.mode, "failures": self.failures, "retried": self.retried,
                  "load_avg_1min": load, "load_avg_1min_end": load_average(),
                  "lockstep_lanes": "launcher default (--lanes auto)" if lanes else "none",
@@ -388,7 +424,8 @@ class Bench:
                  "targets": [{"target": name, "measured": measured, "met": met}
                              for name, measured, met in bench.evaluate_targets(
                                  {"world_alone": world, "lockstep": lockstep,
-                                  "render": render, "memory": memory, **pedestrians})]}
+                                  "render": render, "memory": memory, **pedestrians,
+                                  **sparse})]}
         return bench.make_document(
             machine_description(), datetime.now(timezone.utc).isoformat(timespec="seconds"),
             pingpong[0] if pingpong else None, world, lockstep, render, memory, extra)
