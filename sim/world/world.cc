@@ -257,6 +257,7 @@ World::World(const Scenario& scenario, int threads)
   std::vector<OrientedRect> static_rects;
   for (const BodySnapshot& b : statics_) {
     static_rects.push_back({b.center_m.head<2>(), b.half_extents_m.head<2>(), b.yaw_rad});
+    static_circles_.push_back({b.center_m.x(), b.center_m.y(), static_rects.back().bounding_radius_m()});
   }
   grid_->set_static(static_rects);
   refresh_body_grid();
@@ -276,6 +277,10 @@ void World::refresh_body_grid() {
     dynamic_owners_.push_back(r.tag->id);
   }
   grid_->set_dynamic(dynamic_rects_, dynamic_owners_);
+  dynamic_circles_.clear();
+  for (const OrientedRect& rect : dynamic_rects_) {
+    dynamic_circles_.push_back({rect.center_m.x(), rect.center_m.y(), rect.bounding_radius_m()});
+  }
 }
 
 World::~World() = default;
@@ -531,8 +536,19 @@ void World::cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe
     dGeomRaySetLength(probe.ray, reach);
     dGeomRaySet(probe.ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
     grid_->candidates(from.cwiseMin(to), from.cwiseMax(to), probe.statics, probe.dynamics, probe.scratch);
+    // Only a body whose footprint's bounding circle the ray's floor trace
+    // meets can be hit: the others skip ODE's exact test.
+    const Eigen::Vector2d along = to - from;
+    const double length2 = std::max(along.squaredNorm(), 1e-300);
+    const auto may_hit = [&](const Eigen::Vector3d& circle) {
+      const Eigen::Vector2d c = circle.head<2>() - from;
+      const double t = std::clamp(c.dot(along) / length2, 0.0, 1.0);
+      const double reach_m = circle.z() * (1.0 + 1e-9) + 1e-6;
+      return (c - t * along).squaredNorm() <= reach_m * reach_m;
+    };
     double distance_m = 0.0;
     for (int k : probe.statics) {
+      if (!may_hit(static_circles_[static_cast<size_t>(k)])) continue;
       const dGeomID geom = static_geoms_[static_cast<size_t>(k)];
       if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
         best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
@@ -541,6 +557,7 @@ void World::cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe
     for (int k : probe.dynamics) {
       const dGeomID geom = dynamic_geoms_[static_cast<size_t>(k)];
       if (geom == r.geom) continue;  // a robot's rays never hit itself
+      if (!may_hit(dynamic_circles_[static_cast<size_t>(k)])) continue;
       if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
         best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
       }

@@ -160,6 +160,8 @@ class World {
   std::vector<dxGeom*> dynamic_geoms_;  // grid dynamic index -> geom: moving obstacles, then robots
   std::unique_ptr<BodyGrid> grid_;
   std::vector<OrientedRect> dynamic_rects_;  // reused every step
+  std::vector<Eigen::Vector3d> static_circles_;   // per grid index: footprint centre x, y and bounding radius
+  std::vector<Eigen::Vector3d> dynamic_circles_;
   std::vector<int> dynamic_owners_;
   std::vector<int> near_statics_;            // query scratch, reused
   std::vector<int> near_dynamics_;
