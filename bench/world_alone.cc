@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -20,6 +21,13 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// CPU seconds of the process so far, every thread.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -66,6 +74,7 @@ BenchResult bench_world_alone(const Scenario& scenario, const std::string& contr
   std::vector<agent::Command> commands(static_cast<size_t>(n));
   std::vector<double> clearances;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_s();
   for (int64_t t = 0; t < ticks; ++t) {
     world.cast_rays_all(hits);
     world.pool().for_each(n, [&](int i, int) {
@@ -88,7 +97,7 @@ BenchResult bench_world_alone(const Scenario& scenario, const std::string& contr
       m.on_clearance(clearances[static_cast<size_t>(i)]);
     });
   }
-  BenchResult result{n, ticks, seconds_since(start), {}};
+  BenchResult result{n, ticks, seconds_since(start), process_cpu_s() - cpu_start, {}};
   for (int i = 0; i < n; ++i) result.final_poses.push_back(world.robot_pose(i));
   return result;
 }
@@ -188,7 +197,7 @@ BenchResult bench_bare_ode(const Scenario& scenario, int64_t ticks) {
   dJointGroupDestroy(w.contacts);
   dWorldDestroy(w.world);
   dCloseODE();
-  return {static_cast<int>(robots.size()), ticks, wall, {}};
+  return {static_cast<int>(robots.size()), ticks, wall, 0.0, {}};
 }
 
 }  // namespace fleet::bench

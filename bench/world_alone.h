@@ -15,6 +15,7 @@ struct BenchResult {
   int robots{};
   int64_t ticks{};
   double wall_s{};
+  double cpu_s{};  // of the whole process (every thread) over the same ticks
   std::vector<sim::RobotPose> final_poses;  // the world alone: every robot's after the last tick
   double ticks_per_s() const { return wall_s > 0.0 ? ticks / wall_s : 0.0; }
 };

@@ -146,6 +146,7 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
       {"arena_m", {scenario.arena.size_x_m, scenario.arena.size_y_m}},
       {"ticks_per_s", ours.ticks_per_s()},
       {"rtf", ours.ticks_per_s() * dt},
+      {"cpu_ms_per_tick", ticks > 0 ? 1e3 * ours.cpu_s / static_cast<double>(ticks) : 0.0},
       {"bare_ode_ticks_per_s", bare.ticks_per_s()},
       {"overhead", ours.ticks_per_s() > 0.0 ? bare.ticks_per_s() / ours.ticks_per_s() : 0.0},
       {"peak_rss_mb", world_rss_mb},
