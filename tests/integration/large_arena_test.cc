@@ -2,7 +2,7 @@
 // fleet-sim steps the world alone (--bench) in tools/bench/scenes/arena_1e6.yaml
 // (walls, 120 cubes, 10 robots) and reports its peak RSS, which must stay
 // under 50 MB (a dense grid of that arena did not fit in memory). Memory, not
-// time, is what is checked.
+// time, is what is checked. A thread count out of range is bad input.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -37,6 +37,17 @@ TEST(LargeArena, MegametreArenaWorldStaysUnder50MB) {
     EXPECT_EQ(line["static_boxes"].get<int>(), 120);  // the cubes (the walls come on top)
     EXPECT_GT(line["peak_rss_mb"].get<double>(), 0.0);
     EXPECT_LT(line["peak_rss_mb"].get<double>(), 50.0) << "threads " << threads;
+  }
+}
+
+TEST(LargeArena, ThreadCountOutsideOneToSixtyFourIsBadInput) {
+  for (const std::string threads : {"0", "65"}) {
+    const std::string log = fresh_dir("large_arena_threads_" + threads) + "/sim.log";
+    Child sim({std::string(FLEET_BINARY_DIR) + "/sim/fleet-sim", "--bench", "--scenario",
+               std::string(FLEET_SOURCE_DIR) + "/tools/bench/scenes/arena_1e6.yaml", "--threads", threads},
+              log);
+    EXPECT_EQ(sim.wait_for(30.0), std::optional<int>(2));
+    EXPECT_EQ(read_file(log), "fleet-sim: --threads: must be in [1, 64], got " + threads + " (see --help)\n");
   }
 }
 
