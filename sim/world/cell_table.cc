@@ -5,12 +5,8 @@
 namespace fleet::sim {
 
 size_t CellTable::home_of(uint64_t key) const {
-  // splitmix64's finaliser: neighbouring cells land far apart.
-  uint64_t h = key + 0x9e3779b97f4a7c15ULL;
-  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
-  h ^= h >> 31;
-  return static_cast<size_t>(h) & (keys_.size() - 1);
+  // Fibonacci hashing: the top bits of key * 2^64 / phi spread neighbouring cells apart.
+  return static_cast<size_t>((key * 0x9e3779b97f4a7c15ULL) >> shift_);
 }
 
 int CellTable::find(int32_t x, int32_t y) const {
@@ -48,6 +44,8 @@ void CellTable::grow() {
   const std::vector<int32_t> slots = std::move(slots_);
   keys_.assign(std::max<size_t>(16, 2 * keys.size()), 0);
   slots_.assign(keys_.size(), -1);
+  shift_ = 64;
+  for (size_t n = keys_.size(); n > 1; n >>= 1) --shift_;
   const size_t mask = keys_.size() - 1;
   for (size_t j = 0; j < keys.size(); ++j) {
     if (slots[j] < 0) continue;

@@ -31,6 +31,7 @@ class CellTable {
   std::vector<uint64_t> keys_;
   std::vector<int32_t> slots_;  // -1: empty
   int size_{0};
+  int shift_{64};  // 64 - log2(table size)
 };
 
 }  // namespace fleet::sim
