@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -22,43 +23,70 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU seconds of the process so far, every thread.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
-BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks) {
-  ClosedLoop loop(scenario);  // the loop fleet-sim steps: sensing, noise, physics, metrics
+namespace {
+
+// What a controller sees of robot i this tick.
+void observe(const Scenario& scenario, const RobotPose& pose, const std::vector<RayHit>& hits, int i,
+             agent::Observation& obs) {
+  const double c = std::cos(pose.yaw_rad);
+  const double s = std::sin(pose.yaw_rad);
+  obs.x_m = pose.position_m.x();
+  obs.y_m = pose.position_m.y();
+  obs.yaw_rad = pose.yaw_rad;
+  obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
+  obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
+  obs.yaw_rate_radps = pose.yaw_rate_radps;
+  obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
+  obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
+  obs.rays.resize(hits.size());
+  for (size_t k = 0; k < hits.size(); ++k) {
+    obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
+                   hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
+  }
+}
+
+}  // namespace
+
+BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks,
+                              int threads) {
+  ClosedLoop loop(scenario, threads);  // the loop fleet-sim steps: sensing, noise, physics, metrics
+  World& world = loop.world();
   const int n = loop.robot_count();
   agent::ControllerParams params;
   params.control_dt_s = 1.0 / scenario.stepping.control_rate_hz;
   std::vector<std::unique_ptr<agent::Controller>> controllers;
   for (int i = 0; i < n; ++i) controllers.push_back(agent::make_controller(controller, params));
-  agent::Observation obs;
+  std::vector<int> everyone(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) everyone[static_cast<size_t>(i)] = i;
+  std::vector<agent::Observation> observations(static_cast<size_t>(n));
+  std::vector<agent::Command> commands(static_cast<size_t>(n));
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_s();
   for (int64_t t = 0; t < ticks; ++t) {
+    loop.sense_all(everyone, t);
+    world.pool().for_each(n, [&](int i, int) {
+      agent::Observation& obs = observations[static_cast<size_t>(i)];
+      observe(scenario, world.robot_pose(i), loop.rays(i), i, obs);
+      commands[static_cast<size_t>(i)] = controllers[static_cast<size_t>(i)]->step(obs);
+    });
     for (int i = 0; i < n; ++i) {
-      loop.sense(i, t);
-      const RobotPose pose = loop.world().robot_pose(i);
-      const std::vector<RayHit>& hits = loop.rays(i);
-      const double c = std::cos(pose.yaw_rad);
-      const double s = std::sin(pose.yaw_rad);
-      obs.x_m = pose.position_m.x();
-      obs.y_m = pose.position_m.y();
-      obs.yaw_rad = pose.yaw_rad;
-      obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
-      obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
-      obs.yaw_rate_radps = pose.yaw_rate_radps;
-      obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
-      obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
-      obs.rays.resize(hits.size());
-      for (size_t k = 0; k < hits.size(); ++k) {
-        obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
-                       hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
-      }
-      const agent::Command cmd = controllers[static_cast<size_t>(i)]->step(obs);
+      const agent::Command& cmd = commands[static_cast<size_t>(i)];
       loop.set_input(i, {cmd.forward_force_n, cmd.turn_force_n, cmd.linear_damping});
     }
     loop.advance();
   }
-  return {n, ticks * loop.substeps(), seconds_since(start)};
+  BenchResult result{n, ticks * loop.substeps(), seconds_since(start), process_cpu_s() - cpu_start, {}};
+  for (int i = 0; i < n; ++i) result.final_poses.push_back(world.robot_pose(i));
+  return result;
 }
 
 namespace {
@@ -156,7 +184,7 @@ BenchResult bench_bare_ode(const Scenario& scenario, int64_t ticks) {
   dJointGroupDestroy(w.contacts);
   dWorldDestroy(w.world);
   dCloseODE();
-  return {static_cast<int>(robots.size()), ticks, wall};
+  return {static_cast<int>(robots.size()), ticks, wall, 0.0, {}};
 }
 
 }  // namespace fleet::bench

@@ -12,6 +12,7 @@
 #include "bench/world_alone.h"
 #include "common/cli.h"
 #include "common/process_stats.h"
+#include "common/thread_pool.h"
 #include "common/stop_flag.h"
 #include "inproc/inproc_run.h"
 #include "protocol/lanes.h"
@@ -52,6 +53,7 @@ struct Flags {
   std::vector<int> takeover_robots;
   std::optional<std::string> agent_controller;
   std::vector<std::string> params;
+  int threads{fleet::common::default_thread_count()};
   fleet::sim::ProcessOptions process;
 };
 
@@ -128,6 +130,10 @@ void declare_flags(CLI::App& app, Flags& f) {
       ->type_name("ID")->check(fleet::common::at_least(0))->allow_extra_args(false);
   app.add_option("--param", f.params, "--inproc / --takeover-robot: a controller parameter, as fleet-agent --param (repeatable)")
       ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)->check(fleet::common::name_value());
+  app.add_option("--threads", f.threads,
+                 "threads for the world's per-robot work (rays, clearances; with --bench also the metrics and "
+                 "the in-process controllers); 1 is the serial loop, results are the same for any N")
+      ->type_name("N")->check(fleet::common::within(1, 64));
 }
 
 int list_scenarios(const std::string& dir) {
@@ -155,7 +161,7 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
   const int64_t ticks = flags.ticks;
   fleet::sim::Scenario scenario = arena;
   fleet::sim::set_moving_count(scenario, static_cast<int>(scenario.moving.size()) + moving, scenario.seed);
-  const auto ours = fleet::bench::bench_world_alone(scenario, flags.process.controller, ticks);
+  const auto ours = fleet::bench::bench_world_alone(scenario, flags.process.controller, ticks, flags.threads);
   const double world_rss_mb = fleet::common::peak_rss_mb();
   const auto bare = fleet::bench::bench_bare_ode(scenario, ticks);
   const double dt = scenario.stepping.dt_s;
@@ -164,8 +170,11 @@ int run_bench(const fleet::sim::Scenario& arena, const Flags& flags) {
       {"static_boxes", scenario.boxes.size()},
       {"moving", scenario.moving.size()},
       {"ticks", ticks},
+      {"threads", flags.threads},
+      {"arena_m", {scenario.arena.size_x_m, scenario.arena.size_y_m}},
       {"ticks_per_s", ours.ticks_per_s()},
       {"rtf", ours.ticks_per_s() * dt},
+      {"cpu_ms_per_tick", ticks > 0 ? 1e3 * ours.cpu_s / static_cast<double>(ticks) : 0.0},
       {"bare_ode_ticks_per_s", bare.ticks_per_s()},
       {"overhead", ours.ticks_per_s() > 0.0 ? bare.ticks_per_s() / ours.ticks_per_s() : 0.0},
       {"peak_rss_mb", world_rss_mb},
@@ -228,6 +237,7 @@ int do_main(int argc, char** argv) {
 
   fleet::sim::ProcessOptions options = flags.process;
   options.lockstep = flags.mode == "lockstep";
+  options.threads = flags.threads;
   record_how_it_was_made(flags, options);
   fleet::common::install_stop_handlers();
   fleet::inproc::InprocAgents agents;

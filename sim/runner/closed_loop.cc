@@ -14,9 +14,9 @@ constexpr double kPedestrianWatch_m = 5.0;
 
 }  // namespace
 
-ClosedLoop::ClosedLoop(const Scenario& scenario)
+ClosedLoop::ClosedLoop(const Scenario& scenario, int threads)
     : scenario_(scenario),
-      world_(scenario),
+      world_(scenario, threads),
       substeps_(std::max(1, static_cast<int>(std::lround(1.0 / (scenario.stepping.control_rate_hz * world_.dt_s()))))) {
   const int n = world_.robot_count();
   for (int i = 0; i < n; ++i) {
@@ -36,15 +36,36 @@ void ClosedLoop::sense(int id, int64_t tick) {
   const size_t i = static_cast<size_t>(id);
   if (sensed_tick_[i] == tick) return;
   sensed_tick_[i] = tick;
+  world_.cast_rays(id, rays_[i]);
+  apply_noise(id);
+  sense_neighbours(id, tick);
+}
+
+void ClosedLoop::sense_all(const std::vector<int>& ids, int64_t tick) {
+  if (world_.threads() <= 1 || ids.size() < 2) {
+    for (int id : ids) sense(id, tick);
+    return;
+  }
+  world_.cast_rays_all(all_hits_);
+  for (int id : ids) {
+    const size_t i = static_cast<size_t>(id);
+    if (sensed_tick_[i] == tick) continue;
+    sensed_tick_[i] = tick;
+    rays_[i].swap(all_hits_[i]);
+    apply_noise(id);
+    sense_neighbours(id, tick);
+  }
+}
+
+void ClosedLoop::apply_noise(int id) {
+  const size_t i = static_cast<size_t>(id);
   std::vector<RayHit>& hits = rays_[i];
-  world_.cast_rays(id, hits);
   const auto& layout = scenario_.sensors.rays;
   for (size_t k = 0; k < hits.size(); ++k) {
     const NoisyRange reading = noise_[i].apply(hits[k].range_m, hits[k].hit, layout[k].max_range_m);
     hits[k].range_m = reading.range_m;
     if (!reading.hit) hits[k].hit = false;
   }
-  sense_neighbours(id, tick);
 }
 
 void ClosedLoop::sense_neighbours(int id, int64_t tick) {
@@ -73,11 +94,12 @@ const std::vector<LoopEvent>& ClosedLoop::advance() {
       events_.push_back({LoopEvent::Kind::kCollision, c.robot_id, c});
     }
   }
+  world_.clearance_all(clearances_);  // on the World's threads when it has them
   for (int id = 0; id < world_.robot_count(); ++id) {
     RobotMetrics& m = metrics_[static_cast<size_t>(id)];
     const RobotPose pose = world_.robot_pose(id);
     if (m.on_moved(pose.position_m, world_.sim_time_s())) events_.push_back({LoopEvent::Kind::kStuck, id, {}});
-    m.on_clearance(world_.clearance_m(id));
+    m.on_clearance(clearances_[static_cast<size_t>(id)]);
     if (world_.has_pedestrians()) {
       // The nearest pedestrian within kPedestrianWatch_m counts for the minimum distance.
       world_.pedestrians_near(id, std::max(kPedestrianWatch_m, scenario_.pedestrians.personal_space_m),

@@ -26,7 +26,9 @@ struct LoopEvent {
 
 class ClosedLoop {
  public:
-  explicit ClosedLoop(const Scenario& scenario);
+  // `threads` >= 1: the World's workers for the per-robot queries (rays,
+  // clearances); the results are the same for any count.
+  explicit ClosedLoop(const Scenario& scenario, int threads = 1);
 
   const Scenario& scenario() const { return scenario_; }
   World& world() { return world_; }
@@ -39,6 +41,9 @@ class ClosedLoop {
   // reading. Once per tick: a second call in the same tick changes nothing (a
   // re-sent sensor message repeats the reading).
   void sense(int id, int64_t tick);
+  // sense() for each of `ids`, the rays of all of them cast at once on the
+  // World's threads (the noise then drawn in id order, as sense() would).
+  void sense_all(const std::vector<int>& ids, int64_t tick);
   // The latest reading (what a robot that reached its goal keeps showing).
   const std::vector<RayHit>& rays(int id) const { return rays_[static_cast<size_t>(id)]; }
   const std::vector<NeighbourReading>& neighbours(int id) const { return neighbours_[static_cast<size_t>(id)]; }
@@ -55,6 +60,7 @@ class ClosedLoop {
 
  private:
   void sense_neighbours(int id, int64_t tick);
+  void apply_noise(int id);
 
   const Scenario& scenario_;
   World world_;
@@ -68,6 +74,8 @@ class ClosedLoop {
   std::vector<BeaconState> beacons_;
   int64_t beacons_tick_{-1};
   std::vector<std::pair<int, double>> pedestrian_gaps_;  // scratch
+  std::vector<std::vector<RayHit>> all_hits_;            // sense_all's, reused
+  std::vector<double> clearances_;                       // advance's, reused
   std::vector<LoopEvent> events_;
 };
 

@@ -60,7 +60,7 @@ RunCoordinator::RunCoordinator(const Scenario& scenario, const ProcessOptions& o
       bus_(bus),
       clock_(clock),
       console_(console),
-      loop_(scenario),
+      loop_(scenario, options.threads),
       layout_{options.lanes} {
   if (options_.run_id.empty()) throw std::invalid_argument("RunCoordinator: no run id");
   agents_.resize(static_cast<size_t>(loop_.robot_count()));
@@ -254,11 +254,10 @@ void RunCoordinator::lockstep_exchange() {
   for (int id = 0; id < loop_.robot_count(); ++id) {
     agents_[static_cast<size_t>(id)].answered = false;
     agents_[static_cast<size_t>(id)].silent = false;
-    if (needs_command(id)) {
-      publish_sensors(id);
-      waiting.push_back(id);
-    }
+    if (needs_command(id)) waiting.push_back(id);
   }
+  loop_.sense_all(waiting, tick_);  // every ray of the tick at once, on the World's threads
+  for (int id : waiting) publish_sensors(id);
   const bool timed = !waiting.empty();
   const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
   const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
@@ -316,9 +315,12 @@ void RunCoordinator::declare_lost(int id) {
 void RunCoordinator::realtime_exchange() {
   const int64_t period_us = static_cast<int64_t>(1e6 / scenario_.stepping.control_rate_hz);
   if (next_period_us_ == 0) next_period_us_ = clock_.now_us();
+  waiting_.clear();
   for (int id = 0; id < loop_.robot_count(); ++id) {
-    if (needs_command(id)) publish_sensors(id);
+    if (needs_command(id)) waiting_.push_back(id);
   }
+  loop_.sense_all(waiting_, tick_);
+  for (int id : waiting_) publish_sensors(id);
   next_period_us_ += period_us;
   while (true) {
     const int64_t now = clock_.now_us();

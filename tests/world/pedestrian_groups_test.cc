@@ -120,7 +120,7 @@ TEST(PedestrianNeighbours, MatchesABruteForceSearch) {
     boxes.push_back({{uniform(-30, 30), uniform(-30, 30)}, {uniform(0.3, 2.0), uniform(0.3, 2.0)}, uniform(-3, 3)});
     bottoms.push_back(i % 10 == 0 ? 2.5 : 0.0);  // every tenth overhead
   }
-  BodyGrid grid(40.0, 40.0, 4.0);
+  BodyGrid grid(Eigen::Vector2d(-40.0, -40.0), 4.0);
   grid.set_static(boxes);
   std::vector<PedestrianNeighbours::Body> bodies;
   for (int i = 0; i < 12; ++i) {
