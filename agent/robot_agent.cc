@@ -81,6 +81,9 @@ const fleet::robot_command_t* RobotAgent::answer(const fleet::robot_sensors_t& m
   out.forward_force_n = command.forward_force_n;
   out.turn_force_n = command.turn_force_n;
   out.linear_damping = command.linear_damping;
+  out.mode = fleet::robot_command_t::MODE_FORCE;
+  out.v_mps = 0.0;
+  out.w_radps = 0.0;
   out.behavior = protocol::to_wire(command.behavior);
   out.active_rays_mask = static_cast<int32_t>(command.active_rays_mask);
   last_tick_ = msg.tick;

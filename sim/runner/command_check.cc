@@ -14,6 +14,7 @@ const char* rejection_name(Rejection reason) {
     case Rejection::kFutureTick: return "future_tick";
     case Rejection::kNonFinite: return "non_finite";
     case Rejection::kUndecodable: return "undecodable";
+    case Rejection::kUnknownMode: return "unknown_mode";
     case Rejection::kCount: break;
   }
   return "unknown";
@@ -31,11 +32,24 @@ CommandVerdict check_command(const CommandFields& command, const std::string& ru
     verdict.rejection = Rejection::kFutureTick;
   } else if (lockstep ? command.tick < expected_tick : command.tick <= last_applied_tick) {
     verdict.rejection = Rejection::kStaleTick;
-  } else if (!std::isfinite(command.forward_force_n) || !std::isfinite(command.turn_force_n) ||
-             !std::isfinite(command.linear_damping)) {
+  } else if (command.mode != static_cast<int>(CommandMode::kForce) &&
+             command.mode != static_cast<int>(CommandMode::kVelocity)) {
+    verdict.rejection = Rejection::kUnknownMode;
+  } else if (command.mode == static_cast<int>(CommandMode::kVelocity)
+                 ? !std::isfinite(command.v_mps) || !std::isfinite(command.w_radps)
+                 : !std::isfinite(command.forward_force_n) || !std::isfinite(command.turn_force_n) ||
+                       !std::isfinite(command.linear_damping)) {
     verdict.rejection = Rejection::kNonFinite;
   }
   if (verdict.rejection != Rejection::kNone) return verdict;
+
+  if (command.mode == static_cast<int>(CommandMode::kVelocity)) {
+    verdict.input.velocity = true;
+    verdict.input.v_mps = std::clamp(command.v_mps, -limits.max_speed_mps, limits.max_speed_mps);
+    verdict.input.w_radps = std::clamp(command.w_radps, -limits.max_yaw_rate_radps, limits.max_yaw_rate_radps);
+    verdict.clamped = verdict.input.v_mps != command.v_mps || verdict.input.w_radps != command.w_radps;
+    return verdict;
+  }
 
   const double f = limits.max_force_n;
   verdict.input.forward_force_n = std::clamp(command.forward_force_n, -f, f);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sim/world/velocity_motor.h"
 #include "sim/world/world.h"
 
 namespace fleet::sim {
@@ -16,16 +17,22 @@ enum class Rejection : int {
   kUnknownRobot,  // robot id outside this run, or channel and id disagree
   kStaleTick,     // answers a tick already applied
   kFutureTick,    // answers a tick not yet published
-  kNonFinite,     // NaN or infinite force or damping
+  kNonFinite,     // NaN or infinite force or damping, or velocity in velocity mode
   kUndecodable,   // not a robot_command_t (a foreign type on our channel)
+  kUnknownMode,   // mode is neither MODE_FORCE nor MODE_VELOCITY
   kCount,
 };
 
 const char* rejection_name(Rejection reason);
 
+// robot_command_t.mode (the wire's numbers).
+enum class CommandMode : int { kForce = 0, kVelocity = 1 };
+
 struct CommandLimits {
-  double max_force_n{400.0};      // per component
-  double max_damping{20.0};       // [1/s]
+  double max_force_n{kRobotMaxForce_n};           // per component
+  double max_damping{20.0};                       // [1/s]
+  double max_speed_mps{kRobotMaxSpeed_mps};       // |v| of a velocity command
+  double max_yaw_rate_radps{kRobotMaxYawRate_radps};  // |w| of a velocity command
 };
 
 struct CommandFields {
@@ -35,6 +42,9 @@ struct CommandFields {
   double forward_force_n{};
   double turn_force_n{};
   double linear_damping{};
+  int mode{static_cast<int>(CommandMode::kForce)};  // robot_command_t.mode
+  double v_mps{};
+  double w_radps{};
 };
 
 struct CommandVerdict {

@@ -208,7 +208,8 @@ void RunCoordinator::on_hello(const fleet::hello_t& hello) {
 // ---- commands ----------------------------------------------------------------------------
 void RunCoordinator::on_command(const fleet::robot_command_t& command, int channel_id) {
   const CommandFields fields{command.run_id,        command.tick,         command.robot_id,
-                             command.forward_force_n, command.turn_force_n, command.linear_damping};
+                             command.forward_force_n, command.turn_force_n, command.linear_damping,
+                             command.mode,          command.v_mps,        command.w_radps};
   const int64_t last_applied =
       channel_id >= 0 && channel_id < loop_.robot_count() ? agents_[static_cast<size_t>(channel_id)].last_applied_tick : -1;
   const CommandVerdict verdict = check_command(fields, options_.run_id, loop_.robot_count(), channel_id, tick_,

@@ -57,6 +57,56 @@ TEST(CommandCheck, ClampsAbsurdForces) {
   EXPECT_EQ(v.input.linear_damping, 0.0);
 }
 
+CommandFields velocity(double v_mps, double w_radps) {
+  CommandFields c = good();
+  c.mode = static_cast<int>(CommandMode::kVelocity);
+  c.v_mps = v_mps;
+  c.w_radps = w_radps;
+  return c;
+}
+
+TEST(CommandCheck, AcceptsAVelocityCommand) {
+  const CommandVerdict v = check(velocity(1.5, -0.5));
+  EXPECT_EQ(v.rejection, Rejection::kNone);
+  EXPECT_FALSE(v.clamped);
+  EXPECT_TRUE(v.input.velocity);
+  EXPECT_EQ(v.input.v_mps, 1.5);
+  EXPECT_EQ(v.input.w_radps, -0.5);
+}
+
+TEST(CommandCheck, ForceModeIsTheDefaultAndCarriesNoVelocity) {
+  const CommandVerdict v = check(good());
+  EXPECT_FALSE(v.input.velocity);
+}
+
+TEST(CommandCheck, RejectsAnUnknownMode) {
+  CommandFields c = good();
+  c.mode = 2;
+  EXPECT_EQ(check(c).rejection, Rejection::kUnknownMode);
+  c.mode = -1;
+  EXPECT_EQ(check(c).rejection, Rejection::kUnknownMode);
+  EXPECT_STREQ(rejection_name(Rejection::kUnknownMode), "unknown_mode");
+}
+
+TEST(CommandCheck, RejectsNonFiniteVelocityButIgnoresTheUnusedForces) {
+  EXPECT_EQ(check(velocity(std::nan(""), 0.0)).rejection, Rejection::kNonFinite);
+  EXPECT_EQ(check(velocity(0.0, std::numeric_limits<double>::infinity())).rejection, Rejection::kNonFinite);
+  CommandFields c = velocity(1.0, 0.0);
+  c.forward_force_n = std::nan("");  // unused in velocity mode
+  EXPECT_EQ(check(c).rejection, Rejection::kNone);
+}
+
+TEST(CommandCheck, ClampsVelocityToTheRobotsLimits) {
+  const CommandLimits limits;
+  CommandVerdict v = check(velocity(50.0, -50.0));
+  EXPECT_EQ(v.rejection, Rejection::kNone);
+  EXPECT_TRUE(v.clamped);
+  EXPECT_EQ(v.input.v_mps, limits.max_speed_mps);
+  EXPECT_EQ(v.input.w_radps, -limits.max_yaw_rate_radps);
+  v = check(velocity(-50.0, 0.0));
+  EXPECT_EQ(v.input.v_mps, -limits.max_speed_mps);
+}
+
 TEST(CommandCheck, RealtimeTakesAnyTickNewerThanTheLastApplied) {
   CommandFields c = good();
   c.tick = 3;

@@ -81,6 +81,7 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
     c.forward_force_n = a.forward_force_n;
     c.turn_force_n = 0.0;
     c.linear_damping = 1.0;
+    c.mode = fleet::robot_command_t::MODE_FORCE;
     c.behavior = fleet::robot_command_t::BEHAVIOR_GOAL_SEEKING;
     pending.push_back({at, false, {}, c});
   }
@@ -326,6 +327,7 @@ TEST(RunCoordinator, ForeignStaleNanAndUndecodableMessagesAreCountedByReason) {
   foreign.run_id = "ffffffffffff";
   foreign.robot_id = 0;
   foreign.tick = 0;
+  foreign.mode = fleet::robot_command_t::MODE_FORCE;
   fleet::robot_command_t nan = foreign;
   nan.run_id = bus.run_id;
   nan.forward_force_n = std::nan("");
