@@ -9,6 +9,7 @@ add_library(fleet_world STATIC
   robot_metrics.cc
   sensor_noise.cc
   social_force.cc
+  velocity_motor.cc
   personal_space.cc
   world.cc
 )

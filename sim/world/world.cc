@@ -11,6 +11,7 @@
 #include "sim/world/contact_fault.h"
 #include "sim/world/pedestrian_neighbours.h"
 #include "sim/world/social_force.h"
+#include "sim/world/velocity_motor.h"
 
 namespace fleet::sim {
 namespace {
@@ -293,6 +294,20 @@ void World::set_robot_input(int robot_id, const RobotInput& input) {
   robots_.at(static_cast<size_t>(robot_id)).input = input;
 }
 
+void World::apply_velocity_motor(Robot& r) {
+  const dReal* v = dBodyGetLinearVel(r.body);
+  const dReal* w = dBodyGetAngularVel(r.body);
+  const double yaw = yaw_of(r.body);
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  const BodyMotion now{c * v[0] + s * v[1], -s * v[0] + c * v[1], w[2]};
+  const MotorParams params{r.mass_kg, r.izz, r.half_extents_m.x(), kRobotMaxForce_n, kVelocityTimeConstant_s,
+                           kRobotAngularDamping};
+  const MotorForces f = velocity_motor(params, now, r.input.v_mps, r.input.w_radps, dt_s_);
+  dBodyAddRelForce(r.body, f.forward_force_n, f.lateral_force_n, 0.0);
+  dBodyAddRelForceAtRelPos(r.body, 0.0, f.turn_force_n, 0.0, r.half_extents_m.x(), 0.0, 0.0);
+}
+
 void World::near_callback(void* data, dxGeom* o1, dxGeom* o2) { static_cast<World*>(data)->on_near(o1, o2); }
 
 void World::on_near(dxGeom* o1, dxGeom* o2) {
@@ -438,12 +453,16 @@ void World::step() {
   }
   for (Robot& r : robots_) {
     const RobotInput& in = r.input;
-    dBodyAddRelForce(r.body, in.forward_force_n, 0.0, 0.0);
-    dBodyAddRelForceAtRelPos(r.body, 0.0, in.turn_force_n, 0.0, r.half_extents_m.x(), 0.0, 0.0);
     const dReal* v = dBodyGetLinearVel(r.body);
-    const double c = in.linear_damping * r.mass_kg;
-    dBodyAddForce(r.body, -c * v[0], -c * v[1], 0.0);
     const dReal* w = dBodyGetAngularVel(r.body);
+    if (in.velocity) {
+      apply_velocity_motor(r);
+    } else {
+      dBodyAddRelForce(r.body, in.forward_force_n, 0.0, 0.0);
+      dBodyAddRelForceAtRelPos(r.body, 0.0, in.turn_force_n, 0.0, r.half_extents_m.x(), 0.0, 0.0);
+      const double c = in.linear_damping * r.mass_kg;
+      dBodyAddForce(r.body, -c * v[0], -c * v[1], 0.0);
+    }
     dBodyAddTorque(r.body, 0.0, 0.0, -kRobotAngularDamping * r.izz * w[2]);
   }
   contacts_.begin_tick();

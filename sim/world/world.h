@@ -33,11 +33,16 @@ struct dxGeom;  // ODE's geom, kept out of this header
 namespace fleet::sim {
 
 // What the world does with a robot until the next command: forces in the
-// robot frame (forward at the centre, lateral at the front lever).
+// robot frame (forward at the centre, lateral at the front lever), or, with
+// `velocity` set, a velocity its motor tracks (sim/world/velocity_motor.h; the
+// forces and the damping are then unused).
 struct RobotInput {
   double forward_force_n{};
   double turn_force_n{};
   double linear_damping{};  // [1/s]: damping force = -linear_damping * mass * velocity
+  bool velocity{false};
+  double v_mps{};           // forward speed the motor tracks [m/s]
+  double w_radps{};         // yaw rate the motor tracks [rad/s], CCW positive
 };
 
 // The input that holds a robot still (reached, lost, missed deadline).
@@ -111,6 +116,7 @@ class World {
 
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void on_near(dxGeom* o1, dxGeom* o2);
+  void apply_velocity_motor(Robot& r);
   void add_static_box(const BoxSpec& box);
   void refresh_body_grid();
   // Whether moving obstacle `index`'s next step would run into another moving obstacle.

@@ -8,3 +8,4 @@ fleet_add_test(world_runner_test SOURCES command_check_test.cc run_summary_test.
                LIBS fleet_runner nlohmann_json::nlohmann_json)
 fleet_add_test(world_neighbour_sensor_test SOURCES neighbour_sensor_test.cc LIBS fleet_world)
 fleet_add_test(world_social_force_test SOURCES social_force_test.cc pedestrian_groups_test.cc LIBS fleet_world)
+fleet_add_test(world_velocity_motor_test SOURCES velocity_motor_test.cc LIBS fleet_world)
