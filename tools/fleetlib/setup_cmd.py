@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 from .errors import FleetError
 
@@ -23,10 +24,13 @@ RMEM_WANTED = 16 * 1024 * 1024
 # with AWT for lcm-spy, LCM's jar and lcm-spy's chart library, and Xvfb + xwd for its test.
 JAVA_PACKAGES = ["default-jdk-headless", "default-jre", "liblcm-java", "libjchart2d-java", "xvfb",
                  "x11-apps"]
-# PyPI: the LCM bindings of the Python agent example and `export`; PyYAML for `compare`;
-# matplotlib for the stress, bench and compare plots; mcap for `export --mcap`.
-PYTHON_PACKAGES = ["lcm", "pyyaml", "matplotlib", "mcap"]
-PYTHON_MODULES = ["lcm", "yaml", "matplotlib", "mcap"]  # what each of them is imported as
+# PyPI: the LCM bindings of the Python agent SDK and `export`; PyYAML for `compare`;
+# matplotlib for the stress, bench and compare plots; mcap for `export --mcap`; pytest for the
+# SDK's tests. Then the SDK itself (agent/python, editable) and a .pth file naming the generated
+# message types (build/lcmtypes/python).
+PYTHON_PACKAGES = ["lcm", "pyyaml", "matplotlib", "mcap", "pytest"]
+PYTHON_MODULES = ["lcm", "yaml", "matplotlib", "mcap", "pytest",  # what each of them is imported as
+                  "fleet_agent", "fleet.robot_command_t"]
 BUILD_LOG_NAME = "fleet-build.log"
 _FAILURE_LINES = 80
 
@@ -168,6 +172,10 @@ def ensure_receive_buffer(path=RMEM_MAX_PATH, wanted=RMEM_WANTED):
             f"be dropped (as root: sysctl -w net.core.rmem_max={wanted})")
 
 
+_WRITE_TYPES_PTH = ("import pathlib, sys, sysconfig; pathlib.Path(sysconfig.get_paths()['purelib'], "
+                    "'fleet_lcmtypes.pth').write_text(sys.argv[1] + '\\n')")
+
+
 def ensure_python_env(build_dir):
     """build/pyenv: a virtual environment with PYTHON_PACKAGES (the Python agent, compare)."""
     if os.environ.get("FLEET_SETUP_SKIP_PYTHON") == "1":  # offline machines and setup's own tests
@@ -180,9 +188,12 @@ def ensure_python_env(build_dir):
                                           stderr=subprocess.DEVNULL, check=False).returncode == 0:
         say(f"python ok ({env_dir})")
         return
-    say(f"python: creating {env_dir} with {' '.join(PYTHON_PACKAGES)}")
+    say(f"python: creating {env_dir} with {' '.join(PYTHON_PACKAGES)} and agent/python")
+    sdk = Path(__file__).resolve().parents[2] / "agent" / "python"
     for command in ([sys.executable, "-m", "venv", str(env_dir)],
-                    [str(python), "-m", "pip", "install", "-q", *PYTHON_PACKAGES]):
+                    [str(python), "-m", "pip", "install", "-q", *PYTHON_PACKAGES],
+                    [str(python), "-m", "pip", "install", "-q", "-e", str(sdk)],
+                    [str(python), "-c", _WRITE_TYPES_PTH, str(build_dir / "lcmtypes" / "python")]):
         result = subprocess.run(command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True, check=False)
         if result.returncode != 0:

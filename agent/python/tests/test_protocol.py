@@ -1,0 +1,147 @@
+"""The agent's protocol state machine against the fake LCM of conftest.py."""
+
+import io
+import os
+
+from fleet_agent import EXIT_BAD_COMMAND, EXIT_DONE, EXIT_REFUSED, EXIT_SILENT, Agent, Velocity
+
+URL = "memq://control"
+LANE = "memq://lane1"
+
+
+def control(types, kind, run_id="run1", robot_id=-1, pid=0, lane_url="", reason=""):
+    msg = types["run_control_t"]()
+    msg.kind, msg.run_id, msg.robot_id, msg.pid, msg.lane_url, msg.reason = (kind, run_id, robot_id, pid,
+                                                                             lane_url, reason)
+    msg.physics.mass_kg = 10.0
+    return msg
+
+
+def welcome(types, **kw):
+    return control(types, types["run_control_t"].WELCOME, robot_id=0, pid=os.getpid(), **kw)
+
+
+def sensors(types, tick, run_id="run1", robot_id=0):
+    msg = types["robot_sensors_t"]()
+    msg.tick, msg.run_id, msg.robot_id, msg.utime = tick, run_id, robot_id, tick * 1000
+    msg.goal_x_m = 5.0
+    return msg
+
+
+def make_agent(bus, **kw):
+    out, err = io.StringIO(), io.StringIO()
+    agent = Agent(0, URL, lcm_factory=bus.lcm, clock=bus.clock, wait=bus.wait, out=out, err=err, **kw)
+    return agent, out, err
+
+
+class Recorder:
+    def __init__(self, command=None):
+        self.ticks = []
+        self.command = command
+
+    def __call__(self, s):
+        self.ticks.append(s.tick)
+        return self.command or Velocity(1.0, 0.1 * s.tick)
+
+
+def test_full_run_announce_hello_welcome_ticks_stop(bus, types):
+    ctl = types["run_control_t"]
+    agent, out, _ = make_agent(bus)
+    bus.at(0.1, URL, "FLEET_CONTROL", control(types, ctl.ANNOUNCE))
+    bus.at(0.9, URL, "FLEET_CONTROL", welcome(types))
+    bus.at(1.0, URL, "FLEET_SENSORS_0", sensors(types, 0))
+    bus.at(1.1, URL, "FLEET_SENSORS_0", sensors(types, 0))   # re-sent: same answer, no new step
+    bus.at(1.2, URL, "FLEET_SENSORS_0", sensors(types, 1))
+    bus.at(1.3, URL, "FLEET_SENSORS_0", sensors(types, 0))   # stale: no answer
+    bus.at(1.4, URL, "FLEET_CONTROL", control(types, ctl.STOP, reason="all reached"))
+    step = Recorder()
+    assert agent.run(step) == EXIT_DONE
+    hellos = bus.sent("FLEET_HELLO", "hello_t")
+    assert 3 <= len(hellos) <= 5, "every 0.2 s from the ANNOUNCE to the WELCOME"
+    assert all(h.run_id == "run1" and h.robot_id == 0 and h.pid == os.getpid() for h in hellos)
+    assert step.ticks == [0, 1]
+    answers = bus.sent("FLEET_COMMAND_0", "robot_command_t")
+    assert [a.tick for a in answers] == [0, 0, 1]
+    assert answers[0].encode() == answers[1].encode()
+    assert answers[2].mode == types["robot_command_t"].MODE_VELOCITY and answers[2].w_radps == 0.1
+    assert agent.physics.mass_kg == 10.0
+    assert "joined run run1" in out.getvalue() and "run ended (all reached), 2 ticks" in out.getvalue()
+
+
+def test_sensors_before_welcome_and_of_other_runs_or_robots_are_not_answered(bus, types):
+    ctl = types["run_control_t"]
+    agent, _, _ = make_agent(bus, run_id="run1")
+    bus.at(0.1, URL, "FLEET_SENSORS_0", sensors(types, 0))               # not welcomed yet
+    bus.at(0.2, URL, "FLEET_CONTROL", control(types, ctl.ANNOUNCE, run_id="other"))
+    bus.at(0.3, URL, "FLEET_CONTROL", control(types, ctl.WELCOME, robot_id=0, pid=os.getpid() + 1))
+    bus.at(0.4, URL, "FLEET_CONTROL", welcome(types))
+    bus.at(0.5, URL, "FLEET_SENSORS_0", sensors(types, 0, run_id="other"))
+    bus.at(0.6, URL, "FLEET_SENSORS_0", sensors(types, 0, robot_id=1))
+    bus.at(0.7, URL, "FLEET_SENSORS_0", b"\x00garbage")
+    bus.at(0.8, URL, "FLEET_CONTROL", control(types, ctl.STOP, run_id="other"))  # not our run
+    bus.at(0.9, URL, "FLEET_CONTROL", control(types, ctl.STOP))
+    step = Recorder()
+    assert agent.run(step) == EXIT_DONE
+    assert step.ticks == []
+    assert bus.sent("FLEET_COMMAND_0", "robot_command_t") == []
+    assert agent.run_id == "run1", "a given run id is kept"
+
+
+def test_a_welcome_with_a_lane_moves_sensors_and_commands_there(bus, types):
+    ctl = types["run_control_t"]
+    agent, _, _ = make_agent(bus, run_id="run1")
+    bus.at(0.1, URL, "FLEET_CONTROL", welcome(types, lane_url=LANE))
+    bus.at(0.2, LANE, "FLEET_SENSORS_0", sensors(types, 0))
+    bus.at(0.3, URL, "FLEET_CONTROL", control(types, ctl.STOP))
+    assert agent.run(Recorder()) == EXIT_DONE
+    assert [url for url, channel, _ in bus.published if channel == "FLEET_COMMAND_0"] == [LANE]
+
+
+def test_refused(bus, types):
+    ctl = types["run_control_t"]
+    agent, _, err = make_agent(bus, run_id="run1")
+    bus.at(0.1, URL, "FLEET_CONTROL", control(types, ctl.REFUSE, robot_id=0, pid=os.getpid(),
+                                               reason="robot 0 is taken"))
+    assert agent.run(Recorder()) == EXIT_REFUSED
+    assert err.getvalue() == "fleet_agent 0: refused by the world: robot 0 is taken\n"
+
+
+def test_a_world_that_falls_silent_ends_the_agent_with_one_line(bus, types):
+    agent, _, err = make_agent(bus, run_id="run1", silence_timeout_s=2.0)
+    bus.at(0.1, URL, "FLEET_CONTROL", welcome(types))
+    assert agent.run(Recorder()) == EXIT_SILENT
+    assert err.getvalue() == "fleet_agent 0: the world has been silent for 2.0 s, exiting\n"
+    assert 2.0 < bus.now < 2.3
+
+
+def test_no_world_at_all(bus, types):
+    agent, _, err = make_agent(bus, wait_timeout_s=3.0)
+    assert agent.run(Recorder()) == EXIT_SILENT
+    assert "no world answered within 3 s on memq://control" in err.getvalue()
+    assert bus.sent("FLEET_HELLO", "hello_t") == [], "no hello before a run id is known"
+
+
+def test_a_bad_command_ends_the_agent_with_a_clear_error(bus, types):
+    agent, _, err = make_agent(bus, run_id="run1")
+    bus.at(0.1, URL, "FLEET_CONTROL", welcome(types))
+    bus.at(0.2, URL, "FLEET_SENSORS_0", sensors(types, 4))
+    assert agent.run(lambda s: "forward") == EXIT_BAD_COMMAND
+    assert err.getvalue() == ("fleet_agent 0: tick 4: step() must return a Velocity or a Force, "
+                              "got 'forward'\n")
+    assert bus.sent("FLEET_COMMAND_0", "robot_command_t") == []
+
+
+def test_a_subclass_overrides_step(bus, types):
+    ctl = types["run_control_t"]
+
+    class Mine(Agent):
+        def step(self, s):
+            return Velocity(0.5, 0.0)
+
+    agent = Mine(0, URL, run_id="run1", lcm_factory=bus.lcm, clock=bus.clock, wait=bus.wait,
+                 out=io.StringIO())
+    bus.at(0.1, URL, "FLEET_CONTROL", welcome(types))
+    bus.at(0.2, URL, "FLEET_SENSORS_0", sensors(types, 0))
+    bus.at(0.3, URL, "FLEET_CONTROL", control(types, ctl.STOP))
+    assert agent.run() == EXIT_DONE
+    assert bus.sent("FLEET_COMMAND_0", "robot_command_t")[0].v_mps == 0.5
