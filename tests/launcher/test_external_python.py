@@ -1,6 +1,7 @@
-"""`tools/fleet run empty --external 0` with the documented Python agent (agent/examples/
-python_agent.py, on the fleet_agent SDK, velocity commands) started alongside from the command
-the launcher prints: the robot reaches its goal and nothing outlives the run. Uses this build
+"""`tools/fleet run empty --external 0` (and a scene with a box in the way) with the documented
+Python agent (agent/examples/python_agent.py, on the fleet_agent SDK, velocity commands) started
+alongside from the command the launcher prints: the robot reaches its goal and nothing outlives
+the run. Uses this build
 tree's executables and build/pyenv (FLEET_TEST_BUILD_DIR, set by ctest; else build/); exits 77
 (skipped for ctest) while fleet-sim or fleet-agent are not built."""
 
@@ -34,10 +35,17 @@ class ExternalPythonAgent(unittest.TestCase):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
     def test_the_velocity_example_reaches_the_goal_through_external(self):
+        self.reaches_the_goal("empty", port_salt=11)
+
+    def test_the_velocity_example_drives_around_a_box_in_the_way(self):
+        self.reaches_the_goal(str(ROOT / "tests" / "integration" / "scenarios" / "box_in_the_way.yaml"),
+                              port_salt=13)
+
+    def reaches_the_goal(self, scenario, port_salt):
         self.assertTrue(PYTHON.exists(), f"{PYTHON} is missing: tools/fleet setup creates it")
-        url = f"udpm://239.255.76.67:{10000 + (os.getpid() + 11) % 18000}?ttl=0"
+        url = f"udpm://239.255.76.67:{10000 + (os.getpid() + port_salt) % 18000}?ttl=0"
         launcher = subprocess.Popen(
-            [sys.executable, str(FLEET), "run", "empty", "--external", "0", "--out", str(self.out),
+            [sys.executable, str(FLEET), "run", scenario, "--external", "0", "--out", str(self.out),
              "--lcm-url", url], env=self.env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
             stderr=subprocess.PIPE, text=True)
         agent = None
@@ -66,7 +74,8 @@ class ExternalPythonAgent(unittest.TestCase):
         summary = json.loads((self.out / "summary.json").read_text())
         self.assertEqual(summary["outcome"], "all_reached", json.dumps(summary, indent=2))
         self.assertTrue(summary["robots"][0]["reached_goal"])
-        self.assertEqual(summary["rejected_messages"].get("unknown_mode", 0), 0)
+        self.assertEqual(summary["rejected_messages"]["unknown_mode"], 0)
+        self.assertEqual(summary["robots"][0]["collisions_at_fault"]["static"], 0, "it drove into nothing")
         self.assertEqual(processes_mentioning(url), [], f"a process on {url} outlived the run")
 
 
