@@ -177,7 +177,8 @@ _WRITE_TYPES_PTH = ("import pathlib, sys, sysconfig; pathlib.Path(sysconfig.get_
 
 
 def ensure_python_env(build_dir):
-    """build/pyenv: a virtual environment with PYTHON_PACKAGES (the Python agent, compare)."""
+    """build/pyenv: a virtual environment with PYTHON_PACKAGES (the Python agent SDK, compare)
+    and the SDK (agent/python) installed editable."""
     if os.environ.get("FLEET_SETUP_SKIP_PYTHON") == "1":  # offline machines and setup's own tests
         say("python skipped (FLEET_SETUP_SKIP_PYTHON=1)")
         return
