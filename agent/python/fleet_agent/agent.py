@@ -1,4 +1,4 @@
-"""The protocol of one robot's agent, as fleet-agent speaks it (agent/agent_process.cc):
+"""The protocol of one robot's agent, as fleet-agent speaks it (agent/robot_agent.cc, agent_process.cc):
 
     FLEET_CONTROL  ANNOUNCE: learn the run id (unless given) | WELCOME (this id and pid): join the
                    robot's lane (lane_url) | REFUSE: exit 3 | STOP: exit 0
