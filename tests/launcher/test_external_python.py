@@ -38,8 +38,8 @@ class ExternalPythonAgent(unittest.TestCase):
         self.reaches_the_goal("empty", port_salt=11)
 
     def test_the_velocity_example_drives_around_a_box_in_the_way(self):
-        self.reaches_the_goal(str(ROOT / "tests" / "integration" / "scenarios" / "box_in_the_way.yaml"),
-                              port_salt=13)
+        scene = ROOT / "tests" / "integration" / "scenarios" / "box_in_the_way.yaml"
+        self.reaches_the_goal(str(scene), port_salt=13)
 
     def reaches_the_goal(self, scenario, port_salt):
         self.assertTrue(PYTHON.exists(), f"{PYTHON} is missing: tools/fleet setup creates it")
@@ -56,7 +56,8 @@ class ExternalPythonAgent(unittest.TestCase):
                 if "robot 0 is external" in line:
                     break
             self.assertIn("start its agent with:", printed[-1] if printed else "", "".join(printed))
-            flags = shlex.split(printed[-1].split("start its agent with:", 1)[1])[1:]  # its own flags
+            command = shlex.split(printed[-1].split("start its agent with:", 1)[1])
+            flags = command[1:]  # fleet-agent's flags, which the example takes too
             self.assertEqual(flags[:2], ["--id", "0"], printed[-1])
             agent = subprocess.Popen(
                 [str(PYTHON), str(EXAMPLE), *flags], env=self.env, stdin=subprocess.DEVNULL,
@@ -75,7 +76,8 @@ class ExternalPythonAgent(unittest.TestCase):
         self.assertEqual(summary["outcome"], "all_reached", json.dumps(summary, indent=2))
         self.assertTrue(summary["robots"][0]["reached_goal"])
         self.assertEqual(summary["rejected_messages"]["unknown_mode"], 0)
-        self.assertEqual(summary["robots"][0]["collisions_at_fault"]["static"], 0, "it drove into nothing")
+        self.assertEqual(summary["robots"][0]["collisions_at_fault"]["static"], 0,
+                         "it drove into nothing")
         self.assertEqual(processes_mentioning(url), [], f"a process on {url} outlived the run")
 
 

@@ -172,8 +172,9 @@ def ensure_receive_buffer(path=RMEM_MAX_PATH, wanted=RMEM_WANTED):
             f"be dropped (as root: sysctl -w net.core.rmem_max={wanted})")
 
 
-_WRITE_TYPES_PTH = ("import pathlib, sys, sysconfig; pathlib.Path(sysconfig.get_paths()['purelib'], "
-                    "'fleet_lcmtypes.pth').write_text(sys.argv[1] + '\\n')")
+_WRITE_TYPES_PTH = ("import pathlib, sys, sysconfig; "
+                    "pathlib.Path(sysconfig.get_paths()['purelib'], 'fleet_lcmtypes.pth')"
+                    ".write_text(sys.argv[1] + '\\n')")
 
 
 def ensure_python_env(build_dir):

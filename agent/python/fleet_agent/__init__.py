@@ -20,8 +20,8 @@ Needs the PyPI package `lcm` and Fleet's generated message types (the Python pac
 that lcm-gen writes into <build>/lcmtypes/python): see README.md next to this package.
 """
 
-from .agent import (DEFAULT_LCM_URL, EXIT_BAD_COMMAND, EXIT_DONE, EXIT_FAILURE, EXIT_REFUSED, EXIT_SILENT,
-                    Agent, run_from_command_line)
+from .agent import (DEFAULT_LCM_URL, EXIT_BAD_COMMAND, EXIT_DONE, EXIT_FAILURE, EXIT_REFUSED,
+                    EXIT_SILENT, Agent, run_from_command_line)
 from .commands import Behavior, CommandError, Force, Velocity
 from .sensors import RAY_NAMES, Neighbour, Physics, Ray, Rays, Sensors
 

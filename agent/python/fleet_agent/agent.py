@@ -1,4 +1,5 @@
-"""The protocol of one robot's agent, as fleet-agent speaks it (agent/robot_agent.cc, agent_process.cc):
+"""The protocol of one robot's agent, as fleet-agent speaks it (agent/robot_agent.cc and
+agent/agent_process.cc):
 
     FLEET_CONTROL  ANNOUNCE: learn the run id (unless given) | WELCOME (this id and pid): join the
                    robot's lane (lane_url) | REFUSE: exit 3 | STOP: exit 0
@@ -85,8 +86,8 @@ class Agent:
                 self._hello()
                 self._next_hello = now + HELLO_INTERVAL_S
             if self._last_heard is None and now - start > self.wait_timeout_s:
-                return self._fail(EXIT_SILENT, f"no world answered within {self.wait_timeout_s:.0f} s "
-                                               f"on {self.lcm_url}, exiting")
+                return self._fail(EXIT_SILENT, f"no world answered within {self.wait_timeout_s:.0f}"
+                                               f" s on {self.lcm_url}, exiting")
             if self._last_heard is not None and now - self._last_heard > self.silence_timeout_s:
                 return self._fail(EXIT_SILENT, f"the world has been silent for "
                                                f"{self.silence_timeout_s:.1f} s, exiting")
@@ -170,7 +171,8 @@ def run_from_command_line(step, description="Drive one Fleet robot from Python."
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--id", type=int, required=True, help="robot id to drive")
     parser.add_argument("--lcm-url", default=DEFAULT_LCM_URL, help="the run's LCM URL")
-    parser.add_argument("--run-id", default="", help="join only this run (default: the first announced)")
+    parser.add_argument("--run-id", default="",
+                        help="join only this run (default: the first announced)")
     parser.add_argument("--silence-timeout", type=float, default=5.0, metavar="S",
                         help="exit when the world is silent this long [s]")
     parser.add_argument("--wait-timeout", type=float, default=60.0, metavar="S",

@@ -65,7 +65,8 @@ def to_message(command, command_type, sensors_msg):
     msg.utime, msg.run_id, msg.tick, msg.robot_id = (sensors_msg.utime, sensors_msg.run_id,
                                                     sensors_msg.tick, sensors_msg.robot_id)
     if isinstance(command, Velocity):
-        msg.mode, msg.v_mps, msg.w_radps = MODE_VELOCITY, float(command.v_mps), float(command.w_radps)
+        msg.mode = MODE_VELOCITY
+        msg.v_mps, msg.w_radps = float(command.v_mps), float(command.w_radps)
         msg.forward_force_n, msg.turn_force_n, msg.linear_damping = 0.0, 0.0, 0.0
     elif isinstance(command, Force):
         msg.mode, msg.v_mps, msg.w_radps = MODE_FORCE, 0.0, 0.0

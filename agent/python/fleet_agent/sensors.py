@@ -94,7 +94,7 @@ class Sensors:
 
 
 def ray_names(angles):
-    """The thesis names when the layout is the thesis one (seven rays at its angles), else ray_<i>."""
+    """The thesis names for the thesis layout (seven rays at its angles), else ray_<i>."""
     if len(angles) == len(RAY_LAYOUT) and all(
             abs(a - expected) < 1e-3 for a, (_, expected) in zip(angles, RAY_LAYOUT)):
         return RAY_NAMES
@@ -108,10 +108,11 @@ def from_message(msg):
                 for name, r in zip(names, msg.rays))
     neighbours = [Neighbour(n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m)
                   for n in msg.neighbours]
-    return Sensors(msg.tick, msg.sim_time_s, msg.robot_id, msg.x_m, msg.y_m, msg.yaw_rad, msg.vx_mps,
-                   msg.vy_mps, msg.yaw_rate_radps, (msg.goal_x_m, msg.goal_y_m), rays, neighbours)
+    return Sensors(msg.tick, msg.sim_time_s, msg.robot_id, msg.x_m, msg.y_m, msg.yaw_rad,
+                   msg.vx_mps, msg.vy_mps, msg.yaw_rate_radps, (msg.goal_x_m, msg.goal_y_m), rays,
+                   neighbours)
 
 
 def physics_from_message(msg):
-    return Physics(msg.mass_kg, msg.yaw_inertia_kgm2, msg.lever_arm_m, msg.half_extent_m, msg.radius_m,
-                   msg.control_dt_s)
+    return Physics(msg.mass_kg, msg.yaw_inertia_kgm2, msg.lever_arm_m, msg.half_extent_m,
+                   msg.radius_m, msg.control_dt_s)

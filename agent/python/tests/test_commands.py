@@ -9,7 +9,8 @@ from fleet_agent.commands import MODE_FORCE, MODE_VELOCITY, to_message
 def answered(types, command):
     sensors = types["robot_sensors_t"]()
     sensors.utime, sensors.run_id, sensors.tick, sensors.robot_id = 1000, "run", 42, 3
-    return types["robot_command_t"].decode(to_message(command, types["robot_command_t"], sensors).encode())
+    command_t = types["robot_command_t"]
+    return command_t.decode(to_message(command, command_t, sensors).encode())
 
 
 def test_velocity_command_on_the_wire(types):
@@ -24,7 +25,8 @@ def test_force_command_on_the_wire(types):
     msg = answered(types, Force(20.0, -5.0, 2.0, Behavior.FOLLOW_WALL, active_rays_mask=0b101))
     assert msg.mode == MODE_FORCE == types["robot_command_t"].MODE_FORCE
     assert (msg.forward_force_n, msg.turn_force_n, msg.linear_damping) == (20.0, -5.0, 2.0)
-    assert (msg.behavior, msg.active_rays_mask) == (types["robot_command_t"].BEHAVIOR_FOLLOW_WALL, 5)
+    assert msg.behavior == types["robot_command_t"].BEHAVIOR_FOLLOW_WALL
+    assert msg.active_rays_mask == 5
 
 
 def test_behavior_numbers_are_the_wires(types):

@@ -11,8 +11,8 @@ LANE = "memq://lane1"
 
 def control(types, kind, run_id="run1", robot_id=-1, pid=0, lane_url="", reason=""):
     msg = types["run_control_t"]()
-    msg.kind, msg.run_id, msg.robot_id, msg.pid, msg.lane_url, msg.reason = (kind, run_id, robot_id, pid,
-                                                                             lane_url, reason)
+    msg.kind, msg.run_id, msg.robot_id, msg.pid = kind, run_id, robot_id, pid
+    msg.lane_url, msg.reason = lane_url, reason
     msg.physics.mass_kg = 10.0
     return msg
 
@@ -30,7 +30,8 @@ def sensors(types, tick, run_id="run1", robot_id=0):
 
 def make_agent(bus, **kw):
     out, err = io.StringIO(), io.StringIO()
-    agent = Agent(0, URL, lcm_factory=bus.lcm, clock=bus.clock, wait=bus.wait, out=out, err=err, **kw)
+    agent = Agent(0, URL, lcm_factory=bus.lcm, clock=bus.clock, wait=bus.wait, out=out, err=err,
+                  **kw)
     return agent, out, err
 
 
@@ -65,7 +66,8 @@ def test_full_run_announce_hello_welcome_ticks_stop(bus, types):
     assert answers[0].encode() == answers[1].encode()
     assert answers[2].mode == types["robot_command_t"].MODE_VELOCITY and answers[2].w_radps == 0.1
     assert agent.physics.mass_kg == 10.0
-    assert "joined run run1" in out.getvalue() and "run ended (all reached), 2 ticks" in out.getvalue()
+    assert "joined run run1" in out.getvalue()
+    assert "run ended (all reached), 2 ticks" in out.getvalue()
 
 
 def test_sensors_before_welcome_and_of_other_runs_or_robots_are_not_answered(bus, types):

@@ -13,8 +13,8 @@ def sensors_msg(types, angles=None, hit_front=True):
     msg.vx_mps, msg.vy_mps, msg.yaw_rate_radps = 0.5, -0.1, 0.25
     msg.goal_x_m, msg.goal_y_m = 1.0, 12.0
     ray_t = __import__("fleet.ray_reading_t", fromlist=["ray_reading_t"]).ray_reading_t
-    layout = angles if angles is not None else [0.0, -math.pi / 4, -math.pi / 4, math.pi / 4, math.pi / 4,
-                                                -math.pi / 2, math.pi / 2]
+    q = math.pi / 4
+    layout = angles if angles is not None else [0.0, -q, -q, q, q, -2 * q, 2 * q]
     for i, angle in enumerate(layout):
         ray = ray_t()
         ray.angle_rad, ray.max_range_m = angle, 8.0
@@ -65,7 +65,8 @@ def test_neighbours_and_physics(types):
     msg.num_neighbours = 1
     s = from_message(types["robot_sensors_t"].decode(msg.encode()))
     assert len(s.neighbours) == 1
-    assert (s.neighbours[0].robot_id, s.neighbours[0].x_m, s.neighbours[0].radius_m) == (3, 1.5, 1.25)
+    first = s.neighbours[0]
+    assert (first.robot_id, first.x_m, first.radius_m) == (3, 1.5, 1.25)
     physics = types["run_control_t"]().physics
     physics.mass_kg, physics.control_dt_s = 10.0, 1.0 / 60.0
     assert physics_from_message(physics).mass_kg == 10.0
