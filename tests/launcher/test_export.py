@@ -229,7 +229,9 @@ class RealExport(unittest.TestCase):
         ticks = [utime * 1000 for utime, _ in frames]
         for topic in ["/tf", "/scene/moving", "/scene/robots", "/robot_0/plot", "/robot_1/plot"]:
             self.assertEqual(times[topic], ticks, topic)
-        self.assertEqual(times["/scene/static"], ticks[:1])  # the walls, once
+        # the walls, once, at the time of the FLEET_SCENE before the first tick
+        self.assertEqual(len(times["/scene/static"]), 1)
+        self.assertLess(times["/scene/static"][0], ticks[0])
 
     def test_first_messages_hold_the_scene(self):
         _, _, first = read_mcap(self.out)

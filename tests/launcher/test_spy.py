@@ -153,7 +153,7 @@ class LiveSpy(unittest.TestCase):
 
     def test_the_jar_holds_every_message_type(self):
         names = set(zipfile.ZipFile(JAR).namelist())
-        self.assertEqual(len(TYPES), 11)
+        self.assertGreaterEqual(len(TYPES), 14)  # every .lcm file of lcmtypes/
         for name in TYPES:
             self.assertIn(f"fleet/{name}.class", names)
 
