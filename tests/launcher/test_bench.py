@@ -28,7 +28,7 @@ NEEDED = [BUILD / "sim" / "fleet-sim", BUILD / "agent" / "fleet-agent",
           BUILD / "tools" / "render" / "fleet-render",
           BUILD / "tools" / "bench" / "fleet-lcm-pingpong",
           ROOT / "scenarios" / "thesis_arena.yaml"]
-QUICK_TIMEOUT_S = 300  # a backstop against a hang, not a speed assertion
+QUICK_TIMEOUT_S = 560  # a backstop against a hang, not a speed assertion (ctest allows 600)
 
 
 def missing_prerequisites():
@@ -255,6 +255,11 @@ class RealQuickBench(unittest.TestCase):
             self.assert_positive(self.doc[key], key)
         for key in ("world_rss_mb_1000", "agent_rss_mb"):
             self.assert_positive(doc["memory"][key], f"memory.{key}")
+        self.assert_positive(doc["log_bytes_per_tick"], "log_bytes_per_tick")
+        self.assertLess(doc["log_bytes_per_tick"], 10700, "the statics are no longer in every frame")
+        # the 1000-robot rows are the full bench's only
+        self.assertIsNone(doc["lockstep_1000_batched_rtf"])
+        self.assertIsNone(doc["lockstep_1000_processes_rtf"])
 
     def test_figures_are_consistent_with_each_other(self):
         for row in self.doc["world_alone"]:

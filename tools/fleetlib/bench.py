@@ -27,7 +27,30 @@ ARENA_SPEED_TOLERANCE = 0.2  # the 10^6 m arena within 20 % of the 240 m one's t
 # fleet-sim --bench --threads 1 and 2.
 THREADS_ROBOTS = 1000
 THREADS_RTF_TARGET = 4.0
+# Every speed row runs the reactive thesis controller: the bench measures the simulator and its
+# messaging, not the fleet controller's map and planner (about 0.5 ms a step; compare's wall time).
 SCENE_CONTROLLER = "thesis"
+
+
+# The scale rows (issue "Scale"): the demo scene's log, and 1000 robots in 4 batched agents or
+# in 1000 processes, each for SCALE_MAX_TIME_S simulated with SCALE_CONTROLLER (the reactive
+# controller: the fleet controller's own cost, ~0.5 ms a step, would be what they measured).
+LOG_BYTES_TARGET = 2048.0
+BATCHED_RTF_TARGET = 1.0
+PROCESSES_RTF_TARGET = 0.25
+SCALE_ROBOTS = 1000
+SCALE_ROBOTS_PER_AGENT = 250
+SCALE_MAX_TIME_S = 5.0
+SCALE_CONTROLLER = "thesis"
+
+
+def scale_figures(log_row, batched, processes):
+    """bench.json's scale keys from the three runs (None where one failed)."""
+    return {"log_bytes_per_tick": log_row and log_row["bytes_per_tick"],
+            "lockstep_1000_batched_rtf": batched and batched["rtf"],
+            "lockstep_1000_batched": batched,
+            "lockstep_1000_processes_rtf": processes and processes["rtf"],
+            "lockstep_1000_processes": processes}
 
 
 class Plan:
@@ -248,6 +271,12 @@ def evaluate_targets(doc):
     add("one agent < 10 MB", memory.get("agent_rss_mb"), 10.0, False, " MB")
     add(f"world alone, 1000 pedestrians, 120 boxes, 10 robots >= {PEDESTRIAN_RTF_TARGET:g}x real time",
         doc.get("pedestrians_1000_rtf"), PEDESTRIAN_RTF_TARGET, True, "x")
+    add(f"log bytes per tick, {SCENARIO} with 4 agents <= {LOG_BYTES_TARGET:g}",
+        doc.get("log_bytes_per_tick"), LOG_BYTES_TARGET + 1e-9, False, " B")
+    add(f"lockstep 1000 robots in 4 batched agents >= {BATCHED_RTF_TARGET:g}x real time",
+        doc.get("lockstep_1000_batched_rtf"), BATCHED_RTF_TARGET, True, "x")
+    add(f"lockstep 1000 agent processes >= {PROCESSES_RTF_TARGET:g}x real time",
+        doc.get("lockstep_1000_processes_rtf"), PROCESSES_RTF_TARGET, True, "x")
     add(f"world alone, 10^6 m arena, 10 robots, 120 boxes < {ARENA_RSS_TARGET_MB:g} MB",
         doc.get("arena_1e6_rss_mb"), ARENA_RSS_TARGET_MB, False, " MB")
     add(f"10^6 m arena ticks/s within {ARENA_SPEED_TOLERANCE:.0%} of the 240 m arena's",

@@ -159,7 +159,8 @@ def measure_world(runner, robots, ticks):
     stdout, _, _ = runner.run(
         f"fleet-sim --bench --agents {robots}",
         [sim, "--bench", "--scenario", str(scenario), "--agents", str(robots),
-         "--ticks", str(ticks)], WORLD_TIMEOUT_S, f"world_{robots}.log", fresh_rss=True)
+         "--ticks", str(ticks), "--controller", bench.SCENE_CONTROLLER],
+        WORLD_TIMEOUT_S, f"world_{robots}.log", fresh_rss=True)
     return bench.world_row(bench.parse_json_line(stdout, "fleet-sim --bench"))
 
 
@@ -226,7 +227,7 @@ def measure_lockstep(runner, plan, agents, lanes=None):
     launcher_timeout_s = 120.0 + 2.0 * agents  # startup of N processes on 2 cores, then < 1x
     argv = [sys.executable, str(runner.paths.root / "tools" / "fleet"), "run", bench.SCENARIO,
             "--agents", str(agents), "--max-time", f"{max_time_s:g}", "--out", str(run_dir),
-            "--timeout", f"{launcher_timeout_s:g}"]
+            "--timeout", f"{launcher_timeout_s:g}", "--controller", bench.SCENE_CONTROLLER]
     if lanes is not None:
         argv += ["--lanes", lanes]
     _, _, cpu_s = runner.run(what, argv, launcher_timeout_s + STOP_GRACE_S + 30.0,
@@ -240,6 +241,43 @@ def measure_lockstep(runner, plan, agents, lanes=None):
     except ValueError as error:
         raise FleetError(f"bench: {what}: {error}") from None
     return row, run_dir
+
+
+def measure_log_bytes(runner, plan):
+    """Bytes of run.lcmlog per tick of the demo scene with 4 agents (what an hour would take)."""
+    run_dir = runner.out_dir / "runs" / "log_bytes"
+    if run_dir.exists():
+        shutil.rmtree(run_dir)
+    max_time_s = 5.0 if plan.mode == "quick" else 20.0
+    argv = [sys.executable, str(runner.paths.root / "tools" / "fleet"), "run", bench.SCENARIO,
+            "--agents", "4", "--max-time", f"{max_time_s:g}", "--out", str(run_dir)]
+    runner.run("log bytes per tick, 4 agents", argv, 300.0, "log_bytes.log")
+    summary = json.loads((run_dir / "summary.json").read_text())
+    ticks = int(summary["ticks"])
+    size = (run_dir / "run.lcmlog").stat().st_size
+    return {"ticks": ticks, "log_bytes": size, "bytes_per_tick": round(size / max(ticks, 1), 1)}
+
+
+def measure_scale_run(runner, name, per_agent):
+    """1000 robots lockstep, SCALE_MAX_TIME_S simulated: rtf, lost, missed, from the summary."""
+    run_dir = runner.out_dir / "runs" / name
+    if run_dir.exists():
+        shutil.rmtree(run_dir)
+    argv = [sys.executable, str(runner.paths.root / "tools" / "fleet"), "run", bench.SCENARIO,
+            "--agents", str(bench.SCALE_ROBOTS), "--max-time", f"{bench.SCALE_MAX_TIME_S:g}",
+            "--controller", bench.SCALE_CONTROLLER, "--out", str(run_dir), "--timeout", "900"]
+    if per_agent > 1:
+        argv += ["--robots-per-agent", str(per_agent)]
+    runner.run(f"lockstep {bench.SCALE_ROBOTS} robots, {per_agent} per agent", argv, 960.0,
+               f"{name}.log")
+    summary = json.loads((run_dir / "summary.json").read_text())
+    robots = summary["robots"]
+    wall = float(summary["wall_time_s"])
+    return {"robots": len(robots), "robots_per_agent": per_agent, "ticks": summary["ticks"],
+            "wall_time_s": wall, "rtf": round(float(summary["sim_time_s"]) / wall, 3) if wall else None,
+            "lost": sum(1 for r in robots if r["status"] == "lost"),
+            "missed_deadlines": sum(r["missed_deadlines"] for r in robots),
+            "resent_sensors": summary["resent_sensors"], "outcome": summary["outcome"]}
 
 
 def measure_memory_run(runner):
@@ -404,6 +442,14 @@ class Bench:
                                  measure_world_threads, runner, threads, plan.threads_ticks)
                     for threads in (1, 2))
         sparse = {**bench.arena_figures(small, large), **bench.threads_figures(one, two)}
+        log_row = self.attempt("log bytes per tick", measure_log_bytes, runner, plan)
+        batched = processes_run = None
+        if plan.mode == "full":  # minutes of 1000 robots: the full bench only
+            batched = self.attempt("lockstep 1000 robots in 4 batched agents", measure_scale_run,
+                                   runner, "lockstep_1000_batched", bench.SCALE_ROBOTS_PER_AGENT)
+            processes_run = self.attempt("lockstep 1000 agent processes", measure_scale_run,
+                                         runner, "lockstep_1000_processes", 1)
+        sparse.update(bench.scale_figures(log_row, batched, processes_run))
         memory = {"world_rss_mb_1000": memory_row["peak_rss_mb"] if memory_row else None,
                   "agent_rss_mb": processes.get("agent_rss_mb"),
                   "world_rss_mb_lockstep_1": processes.get("world_rss_mb_lockstep_1")}
