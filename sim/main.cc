@@ -54,6 +54,7 @@ struct Flags {
   std::optional<std::string> agent_controller;
   std::vector<std::string> params;
   int threads{fleet::common::default_thread_count()};
+  std::vector<std::string> faults;
   fleet::sim::ProcessOptions process;
 };
 
@@ -96,6 +97,13 @@ void declare_flags(CLI::App& app, Flags& f) {
       ->type_name("SEC")->check(fleet::common::above(0));
   app.add_option("--status-interval", f.process.status_interval_s, "status line period on stdout [s]")
       ->type_name("SEC")->check(fleet::common::above(0));
+  app.add_option("--fault", f.faults,
+                 "inject a fault (repeatable; after the scenario's `faults:`): drop:CHANNEL:P%, "
+                 "delay:CHANNEL:TICKS:P%, duplicate:CHANNEL:P%, reorder:CHANNEL:P% on FLEET_SENSORS_<id> or "
+                 "FLEET_COMMAND_<id> channels (wildcards * and ?), freeze:ROBOT:A-B (SIGSTOP from tick A to B), "
+                 "kill:ROBOT:A[:restart=B] (SIGKILL at tick A; the launcher restarts it at B); drawn from the "
+                 "scenario seed (docs/reliability.md, Fault injection)")
+      ->type_name("SPEC")->default_str("")->allow_extra_args(false);
   app.add_flag("--check", f.check, "validate the scenario, print robots=N, start nothing");
   app.add_option("--list-scenarios", f.list_scenarios, "print name<TAB>description of every scenario in DIR")
       ->type_name("DIR");
@@ -200,6 +208,25 @@ void record_how_it_was_made(const Flags& flags, fleet::sim::ProcessOptions& opti
     args.insert(args.end(), {"--obstacle-speed", fleet::common::exact_text(*flags.obstacle_speed_mps)});
   }
   if (flags.moving_kind) args.insert(args.end(), {"--moving-kind", *flags.moving_kind});
+  for (const std::string& fault : flags.faults) args.insert(args.end(), {"--fault", fault});
+}
+
+// The --fault specs after the scenario's own, checked against the run: robots,
+// channels, and a restart that comes after the robot is lost (before it, the
+// new agent would be refused: the robot is still driven by the killed one).
+void add_faults(const Flags& flags, fleet::sim::Scenario& scenario) {
+  for (const std::string& text : flags.faults) scenario.faults.push_back(fleet::sim::parse_fault_spec(text));
+  fleet::sim::check_faults_for_run(scenario.faults, static_cast<int>(scenario.robots.size()));
+  const int lost_after = fleet::sim::lost_after_missed_deadlines(flags.process);
+  for (const fleet::sim::FaultSpec& f : scenario.faults) {
+    if (f.kind == fleet::sim::FaultKind::kKill && f.to_tick >= 0 && f.to_tick < f.from_tick + lost_after) {
+      throw fleet::common::FlagError("fault '" + f.text + "': the restart tick must be at least " +
+                                     std::to_string(f.from_tick + lost_after) + " (tick A + " +
+                                     std::to_string(lost_after) +
+                                     "): the robot is lost at its " + std::to_string(lost_after) +
+                                     "th missed deadline (--lost-timeout / --deadline-ms) and only then takes a new agent");
+    }
+  }
 }
 
 int do_main(int argc, char** argv) {
@@ -229,6 +256,7 @@ int do_main(int argc, char** argv) {
     }
     fleet::sim::set_moving_kind(scenario, kind);
   }
+  add_faults(flags, scenario);
   if (flags.check) {
     std::printf("robots=%zu moving=%zu max_time_s=%g\n", scenario.robots.size(), scenario.moving.size(),
                 scenario.stepping.max_time_s);

@@ -53,6 +53,10 @@ fleet::body_t to_wire_body(const BodySnapshot& b, const World& world) {
 
 }  // namespace
 
+int lost_after_missed_deadlines(const ProcessOptions& options) {
+  return std::max(1, static_cast<int>(std::ceil(options.lost_timeout_s * 1e3 / options.deadline_ms - 1e-9)));
+}
+
 RunCoordinator::RunCoordinator(const Scenario& scenario, const ProcessOptions& options, RunBus& bus, RunClock& clock,
                                RunConsole& console)
     : scenario_(scenario),
@@ -193,6 +197,7 @@ void RunCoordinator::on_hello(const fleet::hello_t& hello) {
     const bool rejoin = agent.joined;
     agent.joined = true;
     agent.lost = false;
+    agent.missed_in_row = 0;
     agent.pid = hello.pid;
     agent.host = hello.host;
     agent.controller = hello.controller;
@@ -229,6 +234,7 @@ void RunCoordinator::on_command(const fleet::robot_command_t& command, int chann
   agent.last_heard_us = clock_.now_us();
   agent.last_command_us = agent.last_heard_us;
   agent.last_applied_tick = command.tick;
+  agent.missed_in_row = 0;
 }
 
 void RunCoordinator::on_silent(int robot_id) {
@@ -293,14 +299,16 @@ void RunCoordinator::lockstep_exchange() {
   }
 }
 
-void RunCoordinator::miss_deadline(int id, int64_t now_us) {
+void RunCoordinator::miss_deadline(int id, int64_t /*now_us*/) {
   AgentSlot& agent = agents_[static_cast<size_t>(id)];
   loop_.metrics(id).on_missed_deadline();
   agent.behavior = fleet::robot_command_t::BEHAVIOR_STOP;
   publish_event(fleet::fleet_event_t::MISSED_DEADLINE, id, 0, -1,
                 "no command for tick " + std::to_string(tick_) + " within " +
                     std::to_string(static_cast<int>(options_.deadline_ms)) + " ms");
-  if (now_us - agent.last_heard_us > static_cast<int64_t>(options_.lost_timeout_s * 1e6)) declare_lost(id);
+  // Lockstep counts the lost timeout in deadlines, so a silent agent is lost at an
+  // exact tick: its ceil(lost_timeout / deadline)-th missed deadline in a row.
+  if (++agent.missed_in_row >= lost_after_missed_deadlines(options_)) declare_lost(id);
 }
 
 void RunCoordinator::declare_lost(int id) {

@@ -40,6 +40,11 @@ struct ProcessOptions {
   std::vector<std::string> world_args;
 };
 
+// Lockstep: a silent agent is lost at this many missed deadlines in a row,
+// ceil(lost_timeout_s / deadline_ms) (8 by default: a robot whose agent dies
+// before tick A is lost at tick A + 7).
+int lost_after_missed_deadlines(const ProcessOptions& options);
+
 // FLEET_SCENE is published before the first tick and again every this many ticks.
 inline constexpr int64_t kSceneEveryTicks = 300;
 
@@ -82,6 +87,7 @@ class RunCoordinator : private RunInbox {
     int32_t active_rays_mask{};
     int64_t last_command_us{};  // realtime: when the latest command came
     int64_t last_applied_tick{-1};
+    int missed_in_row{};  // lockstep: deadlines missed since the last command
   };
 
   void on_hello(const fleet::hello_t& hello) override;

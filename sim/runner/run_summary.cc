@@ -94,6 +94,14 @@ std::string summary_json(const RunFacts& run, const std::vector<RobotMetrics>& r
         {"samples", run.tick_latency_ms.samples}}},
       {"peak_rss_mb", round_to(run.peak_rss_mb, 1e-2)},
       {"rejected_messages", rejected},
+      {"faults",
+       {{"drop", run.faults.drop},
+        {"delay", run.faults.delay},
+        {"duplicate", run.faults.duplicate},
+        {"reorder", run.faults.reorder},
+        {"freeze", run.faults.freeze},
+        {"kill", run.faults.kill},
+        {"restart", run.faults.restart}}},
       {"robots", robot_list},
   };
   if (!run.abort_reason.empty()) summary["abort_reason"] = run.abort_reason;

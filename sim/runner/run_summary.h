@@ -20,6 +20,17 @@ struct LatencyPercentiles {
 // Percentiles (nearest rank) of per-tick latencies; zeros when there are none.
 LatencyPercentiles latency_percentiles(std::vector<float> samples_ms);
 
+// Injected faults by kind (fault_bus.h); summary.json's `faults`.
+struct FaultCounts {
+  int64_t drop{};
+  int64_t delay{};
+  int64_t duplicate{};
+  int64_t reorder{};
+  int64_t freeze{};
+  int64_t kill{};
+  int64_t restart{};
+};
+
 struct RunFacts {
   std::string scenario;
   uint64_t seed{};
@@ -36,6 +47,7 @@ struct RunFacts {
   LatencyPercentiles tick_latency_ms;  // lockstep: sensors out -> every command in
   double peak_rss_mb{};
   RejectionCounts rejected;
+  FaultCounts faults;
 };
 
 // Pretty-printed JSON text of the summary.

@@ -8,6 +8,7 @@
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
+#include "sim/runner/fault_signals.h"
 #include "sim/runner/lcm_run_bus.h"
 #include "sim/runner/run_summary.h"
 #include "sim/runner/summary_file.h"
@@ -44,9 +45,12 @@ std::string random_run_id() {
 int run_with_bus(const Scenario& scenario, const ProcessOptions& options, RunBus& bus) {
   WallClock clock;
   StdConsole console;
-  RunCoordinator coordinator(scenario, options, bus, clock, console);
+  LocalAgentSignals signals;  // --fault: the messages' and agents' faults (fault_bus.h)
+  FaultBus faulty(bus, scenario.faults, fault_bus_options(scenario, options), signals, clock);
+  RunCoordinator coordinator(scenario, options, scenario.faults.empty() ? bus : faulty, clock, console);
   const int code = coordinator.run();
   RunFacts facts = coordinator.facts();
+  facts.faults = faulty.counts();
   facts.peak_rss_mb = common::peak_rss_mb();
   if (!options.summary_path.empty()) {  // on stdout when not on disk (summary_file.h)
     save_summary(options.summary_path, summary_json(facts, coordinator.metrics()), stdout, stderr);

@@ -1,6 +1,7 @@
 # Scenario files: parser, validation, generators (pure), plus the file I/O.
 add_library(fleet_scenario STATIC
   default_sensors.cc
+  fault_spec.cc
   fleet_resize.cc
   footprint.cc
   generators.cc

@@ -11,6 +11,8 @@
 
 #include <Eigen/Core>
 
+#include "sim/scenario/fault_spec.h"
+
 namespace fleet::sim {
 
 struct ArenaSpec {
@@ -118,6 +120,7 @@ struct Scenario {
   RobotBodySpec robot_body;
   SteppingSpec stepping;
   double goal_radius_m{2.0};  // a robot within this distance of its goal has reached it
+  std::vector<FaultSpec> faults;  // `faults:`, then fleet-sim --fault (fault_spec.h)
   // 0: the random static generators as the seed draws them; k > 0: the k-th
   // redraw, because the earlier ones blocked a robot (docs/scenarios.md, Seeds).
   int layout_draw{0};

@@ -97,6 +97,7 @@ class Parser {
   Region2 parse_region(const Field& field) const;
   // The value of `key` in a mapping, before its keys are checked (they depend on it).
   Field peek(const Field& field, const std::string& key) const;
+  void parse_faults(const Field& field);
   uint64_t stream_seed(const MapFields& map, uint64_t default_salt) const;
   // stream_seed for a random static generator: changes with the draw.
   uint64_t static_seed(const MapFields& map, uint64_t default_salt);
@@ -124,10 +125,23 @@ class Parser {
   size_t clearance_boxes_{0};
 };
 
+// `faults:` a list of fault specs, as `--fault` takes them (fault_spec.h).
+void Parser::parse_faults(const Field& field) {
+  for (const Field& item : reader_.sequence(field, 10000, "faults")) {
+    try {
+      scenario_.faults.push_back(parse_fault_spec(reader_.text(item)));
+      check_faults_for_run(scenario_.faults, static_cast<int>(scenario_.robots.size()));
+    } catch (const std::invalid_argument& error) {
+      reader_.fail(item, error.what());
+    }
+  }
+}
+
 Scenario Parser::run(const Field& root) {
   const MapFields top(reader_, root,
                       {"name", "description", "seed", "arena", "boxes", "generators", "moving",
-                       "pedestrians", "robots", "sensors", "robot", "stepping", "goal_radius_m"});
+                       "pedestrians", "robots", "sensors", "robot", "stepping", "goal_radius_m",
+                       "faults"});
   scenario_.name = stem_of(reader_.source());
   if (auto f = top.get("name")) {
     scenario_.name = reader_.text(*f);
@@ -149,6 +163,7 @@ Scenario Parser::run(const Field& root) {
   if (auto f = top.get("generators")) parse_generators(*f);
   if (auto f = top.get("moving")) parse_moving_list(*f);
   if (auto f = top.get("pedestrians")) parse_pedestrians(*f);
+  if (auto f = top.get("faults")) parse_faults(*f);
   check_layout();
   return scenario_;
 }

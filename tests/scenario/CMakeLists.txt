@@ -9,3 +9,4 @@ fleet_add_test(scenario_benchmark_scenes_test SOURCES scenario_benchmark_scenes_
 fleet_add_test(scenario_neighbours_test SOURCES scenario_neighbours_test.cc LIBS fleet_scenario)
 fleet_add_test(scenario_static_aware_test SOURCES scenario_static_aware_test.cc LIBS fleet_scenario)
 fleet_add_test(scenario_groups_test SOURCES scenario_groups_test.cc LIBS fleet_scenario)
+fleet_add_test(scenario_faults_test SOURCES scenario_faults_test.cc LIBS fleet_scenario)
