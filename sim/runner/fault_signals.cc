@@ -27,6 +27,10 @@ bool LocalAgentSignals::act(AgentAction action, int robot_id, int32_t pid, const
     return false;
   }
   const int sig = action == AgentAction::kStop ? SIGSTOP : action == AgentAction::kContinue ? SIGCONT : SIGKILL;
+  if (sig == SIGKILL) {  // first, so the launcher knows this end is no crash
+    std::printf("fault kill robot=%d tick=%lld\n", robot_id, static_cast<long long>(tick));
+    std::fflush(stdout);
+  }
   if (::kill(pid, sig) != 0) {
     *why = std::string("kill(") + std::to_string(pid) + "): " + std::strerror(errno);
     return false;

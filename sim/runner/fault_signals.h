@@ -1,7 +1,9 @@
 // fleet-sim's side of process faults (fault_bus.h): SIGSTOP, SIGCONT and
 // SIGKILL to agents on this host, and a restart asked of the launcher with
 // one stdout line `fault restart robot=I tick=B` (tools/fleet run restarts
-// that agent with its command line).
+// that agent with its command line). A kill is announced the same way
+// (`fault kill robot=I tick=A`, before the signal), so the launcher does not
+// take the agent's end for a crash.
 #pragma once
 
 #include <string>

@@ -220,6 +220,15 @@ def make_run_parser():
     parser.add_argument("--inproc", action="store_true",
                         help="run every robot's controller inside the world process (no agent "
                              "processes; the same commands, frame for frame, faster sweeps)")
+    parser.add_argument("--fault", action="append", default=[], metavar="SPEC",
+                        help="inject a fault, drawn from the run's seed (repeatable; after the "
+                             "scenario's `faults:`): drop:CHANNEL:P%%, delay:CHANNEL:TICKS:P%%, "
+                             "duplicate:CHANNEL:P%%, reorder:CHANNEL:P%% on FLEET_SENSORS_<id> or "
+                             "FLEET_COMMAND_<id> (wildcards * ?), e.g. drop:FLEET_COMMAND_3:5%%; "
+                             "freeze:ROBOT:A-B (SIGSTOP its agent from tick A to B); "
+                             "kill:ROBOT:A[:restart=B] (SIGKILL at tick A, lost at A+7 with the "
+                             "default timeouts; the launcher starts a new agent at tick B >= A+8). "
+                             "Counted in summary.json `faults`; docs/reliability.md")
     parser.add_argument("--run-id", type=_run_id, metavar="HEX",
                         help="run id (default: 12 random hex characters)")
     parser.add_argument("--timeout", type=_positive_float, metavar="SEC",

@@ -69,6 +69,8 @@ def scenario_overrides(args):
         argv += ["--obstacle-speed", f"{args.obstacle_speed:g}"]
     if getattr(args, "moving_kind", None) is not None:
         argv += ["--moving-kind", args.moving_kind]
+    for fault in getattr(args, "fault", None) or []:  # checked by fleet-sim --check too
+        argv += ["--fault", fault]
     return argv
 
 
@@ -168,6 +170,12 @@ def validate_args(args):
         name, sep, value = param.partition("=")
         if not sep or not name or not value:
             raise FleetError(f"--param '{param}': expected NAME=VALUE", EXIT_USAGE)
+    per_agent = getattr(args, "robots_per_agent", None) or 1
+    process_faults = [f for f in getattr(args, "fault", None) or []
+                      if f.startswith(("freeze:", "kill:"))]
+    if process_faults and per_agent > 1:
+        raise FleetError(f"--fault {process_faults[0]}: freeze and kill need one agent process per "
+                         f"robot (--robots-per-agent {per_agent} batches them)", EXIT_USAGE)
 
 
 def tail(path, count=5):
@@ -199,6 +207,9 @@ class Run:
         self.pump = OutputPump()  # the world's and the logger's output
         self.outputs = {}  # child name -> ChildOutput
         self.world_summary = None  # the summary the world printed when it could not write it
+        self.agent_exe = None  # for restarts (--fault kill:ROBOT:A:restart=B)
+        self.logs_dir = None
+        self.agent_ids = []
 
     # Signals -------------------------------------------------------------------------------
 
@@ -306,12 +317,14 @@ class Run:
         self.watch_output(self.sim, logs_dir / "sim.log", self._sim_line)
 
     def start_agents(self, agent_exe, ids, logs_dir, with_run_id):
+        self.agent_exe, self.logs_dir, self.agent_ids = agent_exe, logs_dir, list(ids)
         per_agent = getattr(self.args, "robots_per_agent", None) or 1
         if per_agent == 1:
             for robot_id in ids:
                 argv = self.agent_argv(agent_exe, robot_id, with_run_id)
                 self.agents.append(
                     self.sup.start(f"agent-{robot_id}", argv, logs_dir / f"agent-{robot_id}.log"))
+                self.agents[-1].robot_id = robot_id
             return
         for first, last in id_batches(ids, per_agent):
             argv = self.agent_argv(agent_exe, first, with_run_id)
@@ -321,10 +334,45 @@ class Run:
 
     # The world's output --------------------------------------------------------------------
 
+    def _agent_of(self, robot_id):
+        """The newest agent child the launcher started for robot_id, or None."""
+        for child in reversed(self.agents):
+            if getattr(child, "robot_id", None) == robot_id:
+                return child
+        return None
+
+    def _fault_line(self, line):
+        """`fault kill robot=I tick=A` (printed before the world kills that agent): its end is
+        no crash; `fault restart robot=I tick=B`: start a new agent for robot I."""
+        words = dict(token.partition("=")[::2] for token in line.split()[2:])
+        try:
+            robot_id = int(words["robot"])
+        except (KeyError, ValueError):
+            return
+        child = self._agent_of(robot_id)
+        if line.startswith("fault kill "):
+            if child is not None:
+                child.fault_killed = True
+        elif line.startswith("fault restart "):
+            if robot_id not in self.agent_ids:
+                self.status.message(f"run: robot {robot_id}'s agent is not the launcher's: "
+                                    "restart it yourself")
+                return
+            n = sum(1 for c in self.agents if getattr(c, "robot_id", None) == robot_id)
+            name = f"agent-{robot_id}-r{n}"
+            argv = self.agent_argv(self.agent_exe, robot_id, True)
+            self.agents.append(self.sup.start(name, argv, self.logs_dir / f"{name}.log"))
+            self.agents[-1].robot_id = robot_id
+            self.status.message(f"run: fault: restarted robot {robot_id}'s agent at tick "
+                                f"{words.get('tick', '?')} ({name})")
+
     def _sim_line(self, line):
         """A line the world printed: status lines to the live line, its summary (printed when
-        it could not write summary.json) kept, noteworthy lines on screen."""
-        if line.startswith("status "):
+        it could not write summary.json) kept, fault lines acted on, noteworthy lines on
+        screen."""
+        if line.startswith("fault "):
+            self._fault_line(line)
+        elif line.startswith("status "):
             self.status.update("run: " + line[len("status "):])
         elif line.startswith("summary {"):
             try:
@@ -355,7 +403,7 @@ class Run:
             if self.sim is None and not self.sup.running(self.agents):
                 return "done"
             # The logger leaves with 0 once it has logged the run's end: the world follows.
-            crashed = [c for c in helpers if not c.running() and c.returncode != 0]
+            crashed = self._crashed(helpers)
             if crashed:
                 for child in crashed:
                     if child.name in self.outputs:
@@ -370,6 +418,16 @@ class Run:
             if time.monotonic() > deadline:
                 self.failures.append(f"overall timeout ({self.timeout_s:.0f} s wall clock)")
                 return "timeout"
+
+    def _crashed(self, children):
+        """Children that ended with an error, but not agents the world killed on purpose
+        (--fault kill): it prints that before the kill, so its line is read first."""
+        crashed = [c for c in children if not c.running() and c.returncode != 0
+                   and not getattr(c, "fault_killed", False)]
+        if crashed and "sim" in self.outputs and any(c in self.agents for c in crashed):
+            self.pump.pump(0.1)  # a `fault kill` line still in the pipe
+            crashed = [c for c in crashed if not getattr(c, "fault_killed", False)]
+        return crashed
 
     def last_lines(self, child, count=5):
         """The last lines a child printed: from its pipe when the launcher reads it (they are
@@ -435,6 +493,8 @@ class Run:
                 self.failures.append(f"world crashed ({sim.describe()})")
                 self.show_log_tail(sim)
         for agent in self.agents:
+            if getattr(agent, "fault_killed", False):
+                continue  # --fault kill: the world ended it
             if agent.exited_by_itself():
                 if agent.returncode != 0 and agent.name not in self.reported:
                     self.failures.append(f"{agent.name} failed ({agent.describe()})")
