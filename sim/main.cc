@@ -219,6 +219,9 @@ void add_faults(const Flags& flags, fleet::sim::Scenario& scenario) {
   fleet::sim::check_faults_for_run(scenario.faults, static_cast<int>(scenario.robots.size()));
   const int lost_after = fleet::sim::lost_after_missed_deadlines(flags.process);
   for (const fleet::sim::FaultSpec& f : scenario.faults) {
+    if (flags.inproc && !f.is_message_fault()) {
+      throw fleet::common::FlagError("fault '" + f.text + "': --inproc has no agent processes to freeze or kill");
+    }
     if (f.kind == fleet::sim::FaultKind::kKill && f.to_tick >= 0 && f.to_tick < f.from_tick + lost_after) {
       throw fleet::common::FlagError("fault '" + f.text + "': the restart tick must be at least " +
                                      std::to_string(f.from_tick + lost_after) + " (tick A + " +

@@ -614,8 +614,9 @@ def run_command(paths, args):
         paths.require(paths.render_exe)
     info = {}
     if needs_check:
+        inproc = ["--inproc"] if getattr(args, "inproc", False) else []  # no freeze or kill then
         robots, info = check_scenario(sim_exe, scenario_file, args.agents, args.seed,
-                                      scenario_overrides(args))
+                                      scenario_overrides(args) + inproc)
     else:
         robots = args.agents
     external = sorted(set(args.external))
