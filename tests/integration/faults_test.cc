@@ -1,7 +1,8 @@
 // Fault injection (fleet-sim --fault) with real processes: message faults
 // leave the frames of a clean run, and the same seed gives the same faults; a
 // killed agent's robot is lost at tick A + 7 (the 8th missed deadline of
-// 250 ms: the 2 s lost timeout); a restarted agent rejoins at its tick.
+// 250 ms: the 2 s lost timeout); a restarted agent rejoins at its tick; a
+// freeze from tick A to B misses the deadlines of ticks A..B-1, the same in two runs.
 #include <fleet/fleet_event_t.hpp>
 #include <gtest/gtest.h>
 
@@ -122,6 +123,32 @@ TEST(Faults, ARestartedAgentRejoinsAtItsTick) {
   EXPECT_EQ(summary["robots"][1]["status"], "running") << summary.dump(2);
   EXPECT_GE(summary["robots"][1]["missed_deadlines"], 8);
   EXPECT_TRUE(run.leftovers().empty());
+}
+
+TEST(Faults, AFreezeFromAToBMissesExactlyThoseTicksAndTwoRunsGiveTheSameFrames) {
+  RunSpec spec{test_scenario("two_lanes")};
+  // A long deadline: a load stall must not add a missed deadline to one run only.
+  spec.sim_args = {"--max-time", "3", "--deadline-ms", "1000", "--lost-timeout", "10", "--fault", "freeze:0:30-34"};
+  FleetRun a("faults_freeze_a", spec);
+  a.start();
+  ASSERT_EQ(a.finish(), 0);
+  FleetRun b("faults_freeze_b", spec);
+  b.start();
+  ASSERT_EQ(b.finish(), 0);
+  for (const FleetRun* run : {&a, &b}) {
+    std::vector<int64_t> missed;
+    for (const auto& e : events_of(*run, fleet::fleet_event_t::MISSED_DEADLINE)) {
+      if (e.robot_id == 0) missed.push_back(e.tick);
+    }
+    EXPECT_EQ(missed, (std::vector<int64_t>{30, 31, 32, 33})) << run->dir();
+    EXPECT_EQ(run->summary()["faults"]["freeze"], 1);
+    EXPECT_EQ(run->summary()["robots"][0]["status"], "running");
+    EXPECT_TRUE(run->leftovers().empty());
+  }
+  const auto x = world_frames_without_run_id(a.log_path());
+  const auto y = world_frames_without_run_id(b.log_path());
+  ASSERT_EQ(x.size(), y.size());
+  for (size_t i = 0; i < x.size(); ++i) ASSERT_EQ(x[i], y[i]) << "tick " << i;
 }
 
 }  // namespace
