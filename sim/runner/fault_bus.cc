@@ -232,6 +232,10 @@ void FaultBus::publish_control(const fleet::run_control_t& msg) {
     }
     frozen_.clear();
   }
+  if (msg.kind == fleet::run_control_t::HEARTBEAT) {
+    heartbeat_ = msg;
+    have_heartbeat_ = true;
+  }
   inner_.publish_control(msg);
   if (msg.kind == fleet::run_control_t::START) boundary(0);
 }
@@ -273,9 +277,17 @@ void FaultBus::act(const FaultSpec& spec, AgentAction action, int64_t tick) {
   const char* name = kNames[static_cast<int>(action)];
   const Known known = known_[static_cast<size_t>(spec.robot_id)];
   std::string why;
+  const bool was_killed = std::find(killed_.begin(), killed_.end(), spec.robot_id) != killed_.end();
   std::string text = std::string(name) + " robot " + std::to_string(spec.robot_id) + "'s agent (pid " +
                      std::to_string(known.pid) + ") at tick " + std::to_string(tick) + " (" + spec.text + ")";
-  const bool done = agents_.act(action, spec.robot_id, known.pid, known.host, tick, &why);
+  bool done = false;
+  if (action == AgentAction::kRestart && !was_killed) {
+    why = "the kill was not done";
+  } else {
+    done = agents_.act(action, spec.robot_id, known.pid, known.host, tick, &why);
+  }
+  if (done && action == AgentAction::kKill) killed_.push_back(spec.robot_id);
+  if (action == AgentAction::kRestart) killed_.erase(std::remove(killed_.begin(), killed_.end(), spec.robot_id), killed_.end());
   if (!done) text += ": not done: " + why;
   if (done && action == AgentAction::kStop) {
     ++counts_.freeze;
@@ -300,7 +312,7 @@ void FaultBus::act(const FaultSpec& spec, AgentAction action, int64_t tick) {
 
 // Holds the boundary until the restarted agent's hello came (or restart_wait_s
 // passed), so it rejoins at this exact tick; what else comes meanwhile is
-// delivered at the next wait.
+// delivered at the next wait; the world's heartbeat goes on meanwhile.
 void FaultBus::await_rejoin(int robot_id, int32_t old_pid) {
   class Buffer : public RunInbox {
    public:
@@ -323,7 +335,14 @@ void FaultBus::await_rejoin(int robot_id, int32_t old_pid) {
   };
   Buffer buffer(*this, robot_id, old_pid);
   const int64_t deadline_us = clock_.now_us() + static_cast<int64_t>(options_.restart_wait_s * 1e6);
-  while (!buffer.came && clock_.now_us() < deadline_us && !clock_.stop_requested()) inner_.wait(20, buffer);
+  int64_t next_heartbeat_us = 0;
+  while (!buffer.came && clock_.now_us() < deadline_us && !clock_.stop_requested()) {
+    if (have_heartbeat_ && clock_.now_us() >= next_heartbeat_us) {  // the other agents must not fall silent
+      inner_.publish_control(heartbeat_);
+      next_heartbeat_us = clock_.now_us() + 500 * 1000;
+    }
+    inner_.wait(20, buffer);
+  }
 }
 
 void FaultBus::fault_event(FaultKind kind, int robot_id, const std::string& text) {

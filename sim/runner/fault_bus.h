@@ -41,7 +41,7 @@ struct FaultBusOptions {
   uint64_t seed{1};            // the scenario's
   std::string run_id;
   int robot_count{0};
-  double restart_wait_s{5.0};  // at a restart, hold the tick boundary this long for the new hello
+  double restart_wait_s{3.0};  // at a restart, hold the tick boundary this long for the new hello
 };
 
 class FaultBus : public RunBus {
@@ -109,6 +109,9 @@ class FaultBus : public RunBus {
   std::deque<Buffered> buffered_;
   std::vector<std::vector<Known>> hellos_;    // by robot id: the agents that said hello
   std::vector<int> frozen_;                    // robots whose agent is stopped: thawed at STOP at the latest
+  std::vector<int> killed_;                    // robots whose agent was killed: only they are restarted
+  fleet::run_control_t heartbeat_;             // the world's last HEARTBEAT, repeated while a restart waits
+  bool have_heartbeat_{false};
   int64_t tick_{0};        // the tick the world is in
   int64_t utime_{0};       // its simulated time [us]
   double sim_time_s_{0.0};

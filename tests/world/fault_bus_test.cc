@@ -64,6 +64,7 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
       a.unread.clear();
     }
     if (action == AgentAction::kRestart) {
+      if (!restarts) return true;  // asked, but nobody starts it
       a = Agent{};
       a.pid = 1000 + robot;
       a.hello_at_us = now + 100 * kMs;  // the launcher starts a new process
@@ -85,6 +86,7 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
   void publish_scene(const fleet::scene_t&) override {}
   void publish_event(const fleet::fleet_event_t& msg) override { events.push_back(msg); }
   void publish_control(const fleet::run_control_t& msg) override {
+    if (msg.kind == fleet::run_control_t::HEARTBEAT) heartbeats.push_back(now);
     if (msg.kind == fleet::run_control_t::ANNOUNCE) {
       for (size_t i = 0; i < agents.size(); ++i) {
         if (!agents[i].welcomed && !agents[i].dead && agents[i].hello_at_us < 0) hello(static_cast<int>(i), now + kMs);
@@ -145,6 +147,8 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
   std::vector<fleet::fleet_event_t> events;
   std::vector<Act> acts;
   int64_t sensors_sent{0};
+  bool restarts{true};
+  std::vector<int64_t> heartbeats;  // when
 
  private:
   struct Pending {
@@ -297,6 +301,55 @@ TEST(FaultBus, ARestartedAgentRejoinsAtItsTick) {
   ScriptedBus again(2);
   run(two_robots(), again, {"kill:1:40:restart=60"});
   expect_same_frames(bus, again);
+}
+
+TEST(FaultBus, ARestartThatNeverSaysHelloHoldsTheBoundaryThreeSecondsWithHeartbeats) {
+  ScriptedBus bus(2);
+  bus.restarts = false;
+  const Outcome r = run(two_robots(), bus, {"kill:1:40:restart=60"});
+  EXPECT_EQ(r.facts.ticks, 180);
+  EXPECT_EQ(int{bus.frames.back().robots[1].status}, int{fleet::robot_state_t::STATUS_LOST});
+  EXPECT_EQ(bus.ticks_of(fleet::fleet_event_t::AGENT_JOINED, 1).size(), 1u);
+  int64_t longest_gap_us = 0;
+  for (size_t i = 1; i < bus.heartbeats.size(); ++i) {
+    longest_gap_us = std::max(longest_gap_us, bus.heartbeats[i] - bus.heartbeats[i - 1]);
+  }
+  EXPECT_LE(longest_gap_us, 600 * kMs) << "the agents must not hear silence while the boundary is held";
+  EXPECT_GE(r.facts.wall_time_s, 3.0);
+}
+
+TEST(FaultBus, ARestartWithoutAKillThatHappenedIsNotAsked) {
+  ScriptedBus bus(2);
+  struct Refuses : AgentControl {
+    bool act(AgentAction action, int, int32_t, const std::string&, int64_t, std::string* why) override {
+      actions.push_back(action);
+      *why = "another host";
+      return false;
+    }
+    std::vector<AgentAction> actions;
+  } refuses;
+  FaultBusOptions fo;
+  fo.run_id = bus.run_id;
+  fo.robot_count = 2;
+  FaultBus faulty(bus, {parse_fault_spec("kill:1:40:restart=60")}, fo, refuses, bus);
+  ProcessOptions o;
+  o.lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  o.run_id = bus.run_id;
+  struct Quiet : RunConsole {
+    void say(const std::string&) override {}
+    void warn(const std::string&) override {}
+  } console;
+  const Scenario s = two_robots();
+  RunCoordinator coordinator(s, o, faulty, bus, console);
+  coordinator.run();
+  EXPECT_EQ(refuses.actions, std::vector<AgentAction>{AgentAction::kKill});
+  EXPECT_EQ(faulty.counts().kill, 0);
+  EXPECT_EQ(faulty.counts().restart, 0);
+  int not_done = 0;
+  for (const auto& e : bus.events) {
+    if (e.kind == fleet::fleet_event_t::FAULT && e.text.find("not done") != std::string::npos) ++not_done;
+  }
+  EXPECT_EQ(not_done, 2);
 }
 
 TEST(FaultBus, AFreezeMissesExactlyItsTicksAndIsThawed) {
