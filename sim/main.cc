@@ -287,6 +287,9 @@ int do_main(int argc, char** argv) {
                                      " is past the run's end (max time " +
                                      fleet::common::exact_text(scenario.stepping.max_time_s) + " s)");
     }
+    // The recorded run's faults are in its log (its missed deadlines replay as silence; its
+    // message faults left the frames as they were); its agents' pids are not ours to signal.
+    scenario.faults.clear();
     fleet::inproc::Takeover takeover;
     takeover.from_tick = flags.takeover_tick;
     takeover.robots.insert(flags.takeover_robots.begin(), flags.takeover_robots.end());

@@ -39,6 +39,7 @@ class FaultBus::Filter : public RunInbox {
     bus_.on_command_in(command, channel_id, inbox_);
   }
   void on_undecodable() override { inbox_.on_undecodable(); }
+  void on_silent(int robot_id) override { inbox_.on_silent(robot_id); }
 
  private:
   FaultBus& bus_;
@@ -326,6 +327,7 @@ void FaultBus::await_rejoin(int robot_id, int32_t old_pid) {
       bus_.buffered_.push_back({false, {}, command, channel_id});
     }
     void on_undecodable() override {}
+    void on_silent(int) override {}  // only a replay says so, and a replay injects no faults
     bool came{false};
 
    private:
