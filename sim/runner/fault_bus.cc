@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "protocol/lcm_connection.h"
 #include "sim/scenario/seeded_random.h"
 
 namespace fleet::sim {
@@ -23,6 +22,8 @@ int8_t wire_kind(FaultKind kind) {
   return 0;
 }
 
+// The channel names of docs/architecture.md (protocol/lcm_connection.h has them, with LCM).
+std::string sensors_channel(int id) { return "FLEET_SENSORS_" + std::to_string(id); }
 std::string command_channel(int id) { return "FLEET_COMMAND_" + std::to_string(id); }
 
 }  // namespace
@@ -58,7 +59,7 @@ FaultBus::FaultBus(RunBus& inner, std::vector<FaultSpec> faults, FaultBusOptions
     for (size_t f = 0; f < faults_.size(); ++f) {
       if (!faults_[f].is_message_fault()) continue;
       const int id = static_cast<int>(r);
-      matches_[0][r][f] = glob_matches(faults_[f].channel_glob, protocol::sensors_channel(id));
+      matches_[0][r][f] = glob_matches(faults_[f].channel_glob, sensors_channel(id));
       matches_[1][r][f] = glob_matches(faults_[f].channel_glob, command_channel(id));
     }
   }
@@ -99,7 +100,7 @@ void FaultBus::publish_sensors(const fleet::robot_sensors_t& msg) {
     return;
   }
   const FaultSpec& spec = faults_[static_cast<size_t>(f)];
-  const std::string where = protocol::sensors_channel(id) + " tick " + std::to_string(msg.tick) + " (" + spec.text + ")";
+  const std::string where = sensors_channel(id) + " tick " + std::to_string(msg.tick) + " (" + spec.text + ")";
   switch (spec.kind) {
     case FaultKind::kDrop:
       break;
