@@ -226,8 +226,9 @@ void add_faults(const Flags& flags, fleet::sim::Scenario& scenario) {
       throw fleet::common::FlagError("fault '" + f.text + "': the restart tick must be at least " +
                                      std::to_string(f.from_tick + lost_after) + " (tick A + " +
                                      std::to_string(lost_after) +
-                                     "): the robot is lost at its " + std::to_string(lost_after) +
-                                     "th missed deadline (--lost-timeout / --deadline-ms) and only then takes a new agent");
+                                     "): the robot is lost after " + std::to_string(lost_after) +
+                                     " missed deadlines in a row (--lost-timeout / --deadline-ms), and only a lost "
+                                     "robot takes a new agent");
     }
   }
 }

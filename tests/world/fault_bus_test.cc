@@ -154,7 +154,7 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
   struct Pending {
     int64_t at;
     bool is_hello;
-    fleet::hello_t hello;
+    fleet::hello_t hello{};
     fleet::robot_command_t command;
   };
   void answer(const fleet::robot_sensors_t& msg) {
@@ -166,11 +166,12 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
     c.forward_force_n = 40.0 + 5.0 * std::sin(msg.x_m + msg.tick);  // depends on what it read
     c.turn_force_n = std::cos(msg.y_m);
     c.linear_damping = 1.0;
+    c.mode = fleet::robot_command_t::MODE_FORCE;
     c.behavior = fleet::robot_command_t::BEHAVIOR_GOAL_SEEKING;
     pending.push_back({now + kMs, false, {}, c});
   }
   void hello(int id, int64_t at) {
-    fleet::hello_t h;
+    fleet::hello_t h{};
     h.run_id = run_id;
     h.robot_id = id;
     h.pid = agents[static_cast<size_t>(id)].pid;

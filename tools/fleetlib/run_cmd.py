@@ -614,9 +614,13 @@ def run_command(paths, args):
         paths.require(paths.render_exe)
     info = {}
     if needs_check:
-        inproc = ["--inproc"] if getattr(args, "inproc", False) else []  # no freeze or kill then
+        # --fault's checks depend on these: no freeze or kill in-process; a restart after the
+        # robot is lost, ceil(lost timeout / deadline) ticks after its kill.
+        extra = ["--inproc"] if getattr(args, "inproc", False) else []
+        if getattr(args, "fault", None) and getattr(args, "deadline_ms", None) is not None:
+            extra += ["--deadline-ms", f"{args.deadline_ms:g}"]
         robots, info = check_scenario(sim_exe, scenario_file, args.agents, args.seed,
-                                      scenario_overrides(args) + inproc)
+                                      scenario_overrides(args) + extra)
     else:
         robots = args.agents
     external = sorted(set(args.external))
