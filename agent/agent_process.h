@@ -3,6 +3,8 @@
 //   FLEET_CONTROL (ANNOUNCE: learn run id; WELCOME: scenario params; STOP: exit)
 //   FLEET_SENSORS_<id> ──> Observation ──> Controller::step ──> FLEET_COMMAND_<id>
 //   FLEET_HELLO <── repeated until welcomed
+// With a key (auth_secret, protocol/message_auth.h) it signs what it sends and
+// hears only what the world signed: ANNOUNCE too, so a forger cannot name the run.
 // A re-sent tick is answered with the same command: no tick is computed twice.
 #pragma once
 
@@ -11,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "agent/robot_agent.h"
 
@@ -20,6 +23,7 @@ struct AgentOptions {
   int robot_id{};
   std::string lcm_url;
   std::string run_id;                     // empty: join the first run announced
+  std::vector<uint8_t> auth_secret;       // --auth-key: sign and verify every message (empty: none)
   std::optional<std::string> controller;  // set: overrides the scenario's
   std::map<std::string, double> params;   // --param overrides, applied last
   double silence_timeout_s{5.0};          // world silent this long after joining: exit

@@ -14,6 +14,7 @@
 #include "agent/controller/controller_params.h"
 #include "common/cli.h"
 #include "common/stop_flag.h"
+#include "protocol/key_file.h"
 #include "protocol/lcm_connection.h"
 
 namespace {
@@ -61,6 +62,11 @@ int do_main(int argc, char** argv) {
   id_flag->excludes(ids_flag);
   app.add_option("--lcm-url", options.lcm_url, "LCM provider")->type_name("URL");
   app.add_option("--run-id", options.run_id, "join only this run (empty: the first run announced)")->type_name("ID");
+  std::string auth_key;
+  app.add_option("--auth-key", auth_key,
+                 "sign every message and accept only the world's signed ones, with the secret in FILE (the "
+                 "world's --auth-key file)")
+      ->type_name("FILE");
   app.add_option("--controller", options.controller,
                  controller_list() + " (default: what the world says, else fleet)")
       ->type_name("NAME");
@@ -75,6 +81,7 @@ int do_main(int argc, char** argv) {
   if (id_flag->count() == 0 && ids.empty()) throw fleet::common::FlagError("--id N or --ids A-B is required (see --help)");
   std::vector<int> batch;
   if (!ids.empty()) batch = fleet::common::parse_id_range(ids, "--ids");
+  if (!auth_key.empty()) options.auth_secret = fleet::protocol::read_key_file(auth_key);
   for (const std::string& text : params) {
     const auto [key, value] = fleet::common::parse_name_value(text);
     options.params.insert_or_assign(key, value);

@@ -36,6 +36,11 @@ if(NOT CLI11_FOUND)
   message(FATAL_ERROR "CLI11 not found: install the Debian package 'libcli11-dev'")
 endif()
 
+find_package(OpenSSL QUIET COMPONENTS Crypto)
+if(NOT OpenSSL_FOUND)
+  message(FATAL_ERROR "OpenSSL not found: install the Debian package 'libssl-dev'")
+endif()
+
 find_package(Threads REQUIRED)
 
 find_package(GTest QUIET)

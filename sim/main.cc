@@ -15,6 +15,7 @@
 #include "common/thread_pool.h"
 #include "common/stop_flag.h"
 #include "inproc/inproc_run.h"
+#include "protocol/key_file.h"
 #include "protocol/lanes.h"
 #include "protocol/lcm_connection.h"
 #include "sim/runner/world_process.h"
@@ -54,6 +55,7 @@ struct Flags {
   std::optional<std::string> agent_controller;
   std::vector<std::string> params;
   int threads{fleet::common::default_thread_count()};
+  std::string auth_key;
   fleet::sim::ProcessOptions process;
 };
 
@@ -77,6 +79,10 @@ void declare_flags(CLI::App& app, Flags& f) {
                      std::to_string(fleet::protocol::kMaxLanes) + ", which keeps every LCM descriptor under FD_SETSIZE")
       ->type_name("K")->check(fleet::common::within(0, fleet::protocol::kMaxLanes));
   app.add_option("--run-id", f.process.run_id, "run id every message carries (empty: random)")->type_name("ID");
+  app.add_option("--auth-key", f.auth_key,
+                 "sign every message and accept only signed ones, with the secret in FILE (hex or raw, at least 32 "
+                 "bytes, mode 0600; tools/fleet keygen makes one); agents need the same file")
+      ->type_name("FILE");
   app.add_option("--controller", f.process.controller,
                  "controller the agents are told to run unless the scenario names one per robot")
       ->type_name("NAME");
@@ -212,6 +218,12 @@ int do_main(int argc, char** argv) {
 
   if (!flags.list_scenarios.empty()) return list_scenarios(flags.list_scenarios);
   if (flags.scenario.empty()) throw fleet::common::FlagError("--scenario FILE is required (see --help)");
+  if (!flags.auth_key.empty()) {
+    if (flags.inproc || flags.bench) {
+      throw fleet::common::FlagError("--auth-key is for runs with agent processes (not --inproc or --bench)");
+    }
+    flags.process.auth_secret = fleet::protocol::read_key_file(flags.auth_key);
+  }
 
   std::optional<uint64_t> seed;
   if (flags.seed) seed = static_cast<uint64_t>(*flags.seed);
@@ -281,7 +293,7 @@ int main(int argc, char** argv) {
   } catch (const fleet::common::FlagError& error) {
     std::fprintf(stderr, "fleet-sim: %s\n", error.what());
     return fleet::sim::kExitBadInput;
-  } catch (const std::invalid_argument& error) {  // --inproc: a bad controller, parameter or ray layout
+  } catch (const std::invalid_argument& error) {  // a bad --auth-key file; --inproc: a bad controller, parameter or ray layout
     std::fprintf(stderr, "fleet-sim: %s\n", error.what());
     return fleet::sim::kExitBadInput;
   } catch (const fleet::sim::ScenarioError& error) {

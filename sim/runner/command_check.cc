@@ -15,6 +15,7 @@ const char* rejection_name(Rejection reason) {
     case Rejection::kNonFinite: return "non_finite";
     case Rejection::kUndecodable: return "undecodable";
     case Rejection::kUnknownMode: return "unknown_mode";
+    case Rejection::kBadSignature: return "bad_signature";
     case Rejection::kCount: break;
   }
   return "unknown";

@@ -20,6 +20,7 @@ enum class Rejection : int {
   kNonFinite,     // NaN or infinite force or damping, or velocity in velocity mode
   kUndecodable,   // not a robot_command_t (a foreign type on our channel)
   kUnknownMode,   // mode is neither MODE_FORCE nor MODE_VELOCITY
+  kBadSignature,  // keyed run: a hello or command whose signature is missing or wrong
   kCount,
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "protocol/lcm_connection.h"
 
@@ -17,7 +18,9 @@ int command_channel_robot_id(const std::string& channel) {
   }
 }
 
-LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& layout, int robot_count) {
+LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& layout, int robot_count,
+                     protocol::MessageAuth auth)
+    : auth_(std::move(auth)) {
   control_ = &lcm_.at(layout.control_url(base_url));
   world_lane_ = &lcm_.at(layout.world_url(base_url));
   control_->subscribe(protocol::kHelloChannel, &LcmRunBus::on_hello, this);
@@ -36,11 +39,21 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
   pending_.resize(static_cast<size_t>(robot_count));
 }
 
+template <class Message>
+void LcmRunBus::send(lcm::LCM* lane, const std::string& channel, const Message& msg) {
+  if (!auth_.enabled()) {
+    lane->publish(channel, &msg);
+    return;
+  }
+  auth_.sign_message(channel, msg, signed_);
+  lane->publish(channel, signed_.data(), static_cast<unsigned int>(signed_.size()));
+}
+
 void LcmRunBus::publish_sensors(const fleet::robot_sensors_t& msg) {
   const size_t id = static_cast<size_t>(msg.robot_id);
   const int first = batch_of_.at(id);
   if (first < 0) {
-    robot_lane_.at(id)->publish(protocol::sensors_channel(msg.robot_id), &msg);
+    send(robot_lane_.at(id), protocol::sensors_channel(msg.robot_id), msg);
     return;
   }
   fleet::sensors_batch_t& batch = pending_[static_cast<size_t>(first)];
@@ -59,21 +72,19 @@ void LcmRunBus::flush_batches() {
   for (int first : pending_batches_) {
     fleet::sensors_batch_t& batch = pending_[static_cast<size_t>(first)];
     batch.num_sensors = static_cast<int32_t>(batch.sensors.size());
-    robot_lane_[static_cast<size_t>(first)]->publish(protocol::sensors_batch_channel(first), &batch);
+    send(robot_lane_[static_cast<size_t>(first)], protocol::sensors_batch_channel(first), batch);
     batch.sensors.clear();  // keeps its capacity
   }
   pending_batches_.clear();
 }
 
-void LcmRunBus::publish_world(const fleet::world_state_t& msg) { world_lane_->publish(protocol::kWorldChannel, &msg); }
+void LcmRunBus::publish_world(const fleet::world_state_t& msg) { send(world_lane_, protocol::kWorldChannel, msg); }
 
-void LcmRunBus::publish_scene(const fleet::scene_t& msg) { world_lane_->publish(protocol::kSceneChannel, &msg); }
+void LcmRunBus::publish_scene(const fleet::scene_t& msg) { send(world_lane_, protocol::kSceneChannel, msg); }
 
-void LcmRunBus::publish_event(const fleet::fleet_event_t& msg) { control_->publish(protocol::kEventsChannel, &msg); }
+void LcmRunBus::publish_event(const fleet::fleet_event_t& msg) { send(control_, protocol::kEventsChannel, msg); }
 
-void LcmRunBus::publish_control(const fleet::run_control_t& msg) {
-  control_->publish(protocol::kControlChannel, &msg);
-}
+void LcmRunBus::publish_control(const fleet::run_control_t& msg) { send(control_, protocol::kControlChannel, msg); }
 
 void LcmRunBus::wait(int timeout_ms, RunInbox& inbox) {
   flush_batches();
@@ -82,10 +93,23 @@ void LcmRunBus::wait(int timeout_ms, RunInbox& inbox) {
   inbox_ = nullptr;
 }
 
-void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string&) {
+int LcmRunBus::verified_size(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+  const int size = static_cast<int>(buffer->data_size);
+  if (!auth_.enabled()) return size;
+  const auto payload = auth_.verify(channel, static_cast<const uint8_t*>(buffer->data), buffer->data_size);
+  if (!payload) {
+    inbox_->on_bad_signature();
+    return -1;
+  }
+  return static_cast<int>(*payload);
+}
+
+void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
   if (inbox_ == nullptr) return;
+  const int size = verified_size(buffer, channel);
+  if (size < 0) return;
   fleet::hello_t hello;
-  if (hello.decode(buffer->data, 0, buffer->data_size) < 0) {
+  if (hello.decode(buffer->data, 0, size) < 0) {
     inbox_->on_undecodable();
     return;
   }
@@ -101,10 +125,12 @@ void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string&) {
   inbox_->on_hello(hello);
 }
 
-void LcmRunBus::on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string&) {
+void LcmRunBus::on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
   if (inbox_ == nullptr) return;
+  const int size = verified_size(buffer, channel);
+  if (size < 0) return;
   fleet::commands_batch_t batch;
-  if (batch.decode(buffer->data, 0, buffer->data_size) < 0) {
+  if (batch.decode(buffer->data, 0, size) < 0) {
     inbox_->on_undecodable();
     return;
   }
@@ -113,8 +139,10 @@ void LcmRunBus::on_command_batch(const lcm::ReceiveBuffer* buffer, const std::st
 
 void LcmRunBus::on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
   if (inbox_ == nullptr) return;
+  const int size = verified_size(buffer, channel);
+  if (size < 0) return;
   fleet::robot_command_t command;
-  if (command.decode(buffer->data, 0, buffer->data_size) < 0) {
+  if (command.decode(buffer->data, 0, size) < 0) {
     inbox_->on_undecodable();
     return;
   }

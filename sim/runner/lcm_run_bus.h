@@ -1,12 +1,16 @@
 // The run bus over LCM: the control lane (hello, control, events), the world
 // lane (FLEET_WORLD) and the robots' lanes (protocol/lanes.h), each decoded
-// into the coordinator's inbox. The only place fleet-sim touches LCM.
+// into the coordinator's inbox. The only place fleet-sim touches LCM. With a
+// key (message_auth.h) every message it publishes is signed, and a hello or a
+// command whose signature is missing or wrong is dropped before decoding and
+// counted (Rejection::kBadSignature).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "protocol/lanes.h"
+#include "protocol/message_auth.h"
 #include "sim/runner/run_bus.h"
 
 #include <fleet/commands_batch_t.hpp>
@@ -17,8 +21,9 @@ namespace fleet::sim {
 class LcmRunBus : public RunBus {
  public:
   // Opens every lane of `layout` on `base_url` for `robot_count` robots; throws
-  // std::runtime_error naming the URL when LCM cannot open it.
-  LcmRunBus(const std::string& base_url, const protocol::LaneLayout& layout, int robot_count);
+  // std::runtime_error naming the URL when LCM cannot open it. `auth` off: no signing.
+  LcmRunBus(const std::string& base_url, const protocol::LaneLayout& layout, int robot_count,
+            protocol::MessageAuth auth = {});
 
   void publish_sensors(const fleet::robot_sensors_t& msg) override;
   void publish_world(const fleet::world_state_t& msg) override;
@@ -32,6 +37,10 @@ class LcmRunBus : public RunBus {
   void on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void flush_batches();
+  template <class Message>
+  void send(lcm::LCM* lane, const std::string& channel, const Message& msg);
+  // The size of the message's own bytes, or -1 (counted) when its signature is bad.
+  int verified_size(const lcm::ReceiveBuffer* buffer, const std::string& channel);
 
   protocol::LcmGroup lcm_;
   lcm::LCM* control_{};                // hello, control, events
@@ -43,6 +52,8 @@ class LcmRunBus : public RunBus {
   std::vector<int> batch_of_;
   std::vector<fleet::sensors_batch_t> pending_;  // by batch first robot
   std::vector<int> pending_batches_;
+  protocol::MessageAuth auth_;
+  protocol::Bytes signed_;             // reused: the message being published, signed
 };
 
 // The id in a FLEET_COMMAND_<id> channel name, -1 when there is none.

@@ -29,6 +29,8 @@ class RunInbox {
   // The bus knows robot `robot_id` will not answer this tick (a re-simulation of a
   // tick whose deadline the recorded run missed): it misses its deadline now.
   virtual void on_silent(int robot_id) = 0;
+  // A keyed run's message whose signature is missing or wrong (dropped undecoded).
+  virtual void on_bad_signature() = 0;
 };
 
 class RunBus {

@@ -22,6 +22,7 @@ struct ProcessOptions {
   std::string lcm_url;
   int lanes{0};                // robot lanes on ports after lcm_url's (protocol/lanes.h)
   std::string run_id;          // empty: fleet-sim draws a random one
+  std::vector<uint8_t> auth_secret;  // --auth-key: sign and verify every message (empty: none)
   std::string controller{"fleet"};
   bool lockstep{true};
   std::string summary_path;    // empty: no summary file
@@ -88,6 +89,7 @@ class RunCoordinator : private RunInbox {
   void on_command(const fleet::robot_command_t& command, int channel_robot_id) override;
   void on_undecodable() override { rejected_.add(Rejection::kUndecodable); }
   void on_silent(int robot_id) override;
+  void on_bad_signature() override { rejected_.add(Rejection::kBadSignature); }
 
   bool wait_for_agents();
   bool wait_for_rejoin();

@@ -58,7 +58,8 @@ int run_with_bus(const Scenario& scenario, const ProcessOptions& options, RunBus
 int run_world_process(const Scenario& scenario, const ProcessOptions& options) {
   ProcessOptions named = options;
   if (named.run_id.empty()) named.run_id = random_run_id();
-  LcmRunBus bus(named.lcm_url, protocol::LaneLayout{named.lanes}, static_cast<int>(scenario.robots.size()));
+  LcmRunBus bus(named.lcm_url, protocol::LaneLayout{named.lanes}, static_cast<int>(scenario.robots.size()),
+                protocol::MessageAuth(named.auth_secret, named.run_id));
   return run_with_bus(scenario, named, bus);
 }
 

@@ -14,7 +14,7 @@ PACKAGES = [
     "build-essential", "cmake", "ninja-build", "pkg-config", "libode-dev", "libeigen3-dev",
     "liblcm-dev", "liblcm-bin", "libglib2.0-dev", "libosmesa6-dev", "libglu1-mesa-dev",
     "libgtest-dev", "libgmock-dev", "ffmpeg", "libyaml-cpp-dev", "nlohmann-json3-dev",
-    "zlib1g-dev", "libcli11-dev", "iproute2", "python3", "python3-venv",
+    "zlib1g-dev", "libcli11-dev", "libssl-dev", "iproute2", "python3", "python3-venv",
 ]
 # The launcher asks LCM for an 8 MiB receive buffer (recv_buf_size) so a lockstep burst is not
 # dropped; the kernel caps it at net.core.rmem_max.

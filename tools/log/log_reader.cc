@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
+#include "protocol/auth_trailer.h"
+
 namespace fleet::log {
 namespace {
 
@@ -60,7 +62,9 @@ bool LogReader::next(LogEvent& event) {
     event.timestamp_us = raw->timestamp;
     event.channel.assign(raw->channel, static_cast<size_t>(raw->channellen));
     const auto* bytes = static_cast<const uint8_t*>(raw->data);
-    event.data.assign(bytes, bytes + raw->datalen);
+    const size_t size = static_cast<size_t>(raw->datalen);
+    event.had_auth_trailer = protocol::has_auth_trailer(bytes, size);
+    event.data.assign(bytes, bytes + protocol::payload_size(bytes, size));
     lcm_eventlog_free_event(raw);
     ++report_.events_read;
     return true;

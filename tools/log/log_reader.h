@@ -22,7 +22,8 @@ struct LogEvent {
   int64_t event_number{};
   int64_t timestamp_us{};
   std::string channel;
-  std::vector<uint8_t> data;
+  std::vector<uint8_t> data;  // the message's own bytes: a signed one's trailer is removed
+  bool had_auth_trailer{};    // it was signed (protocol/auth_trailer.h); its tag is not checked
 };
 
 struct ReadReport {
