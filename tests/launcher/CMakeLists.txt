@@ -5,7 +5,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 foreach(module test_cli test_units test_setup test_run test_stress test_real_run test_bench test_limits
                test_compare test_export test_spy test_real_faults test_resim test_hosts
-               test_external_python)
+               test_external_python test_auth)
   add_test(NAME launcher_${module}
            COMMAND ${Python3_EXECUTABLE} ${module}.py -v
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,7 @@ import argparse
 import subprocess
 import sys
 
-from . import (bench_cmd, compare_cmd, export_cmd, render_cmd, resim_cmd, run_cmd, scenarios_cmd,
+from . import (auth_cmd, bench_cmd, compare_cmd, export_cmd, render_cmd, resim_cmd, run_cmd, scenarios_cmd,
                setup_cmd, spy_cmd, stress_cmd)
 from .errors import EXIT_USAGE, FleetError
 from .fd_limit import MAX_LANES
@@ -37,6 +37,7 @@ commands:
   resim       re-simulate a recorded run from its log and compare frame by frame, or hand a
               robot to another controller from a tick on (the counterfactual)
   spy         lcm-spy on a live run (or lcm-logplayer-gui + lcm-spy on a log), decoding our types
+  keygen      create a key file (mode 0600) for run --auth-key: signed messages across hosts
 
 exit status: 0 success, 1 failure, 2 bad input (nothing started), 128+N interrupted by signal N."""
 
@@ -220,6 +221,10 @@ def make_run_parser():
     parser.add_argument("--inproc", action="store_true",
                         help="run every robot's controller inside the world process (no agent "
                              "processes; the same commands, frame for frame, faster sweeps)")
+    parser.add_argument("--auth-key", metavar="FILE",
+                        help="sign every message and drop unsigned or forged ones, with the secret "
+                             "in FILE (mode 0600; tools/fleet keygen FILE makes one); every host "
+                             "needs the same file (docs/reliability.md, signed messages)")
     parser.add_argument("--run-id", type=_run_id, metavar="HEX",
                         help="run id (default: 12 random hex characters)")
     parser.add_argument("--timeout", type=_positive_float, metavar="SEC",
@@ -299,6 +304,7 @@ COMMANDS = {
     "export": export_cmd.export_command,
     "spy": spy_cmd.spy_command,
     "resim": resim_cmd.resim_command,
+    "keygen": auth_cmd.keygen_command,
 }
 
 

@@ -26,7 +26,7 @@ import time
 from datetime import datetime
 from pathlib import Path
 
-from . import lcm_util
+from . import auth_cmd, lcm_util
 from .child_output import ChildOutput, OutputPump
 from .display import StatusLine
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
@@ -168,6 +168,11 @@ def validate_args(args):
         name, sep, value = param.partition("=")
         if not sep or not name or not value:
             raise FleetError(f"--param '{param}': expected NAME=VALUE", EXIT_USAGE)
+    if getattr(args, "auth_key", None):
+        if getattr(args, "inproc", False):
+            raise FleetError("--auth-key signs the messages of agent processes: not with --inproc",
+                             EXIT_USAGE)
+        auth_cmd.check_key_file(args.auth_key)
 
 
 def tail(path, count=5):
@@ -271,6 +276,7 @@ class Run:
         argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
         if getattr(args, "deadline_ms", None) is not None:
             argv += ["--deadline-ms", f"{args.deadline_ms:g}"]
+        argv += self.auth_argv()
         if args.controller:
             argv += ["--controller", args.controller]
         replay = getattr(args, "replay", None)
@@ -295,11 +301,16 @@ class Run:
         argv = [agent_exe, "--id", str(robot_id), "--lcm-url", self.url]
         if with_run_id:
             argv += ["--run-id", self.run_id]
+        argv += self.auth_argv()
         if self.args.controller:
             argv += ["--controller", self.args.controller]
         for param in self.args.param:
             argv += ["--param", param]
         return argv
+
+    def auth_argv(self):
+        key = getattr(self.args, "auth_key", None)
+        return ["--auth-key", str(Path(key).resolve())] if key else []
 
     def start_sim(self, argv, logs_dir):
         self.sim = self.sup.start("sim", argv, stdout_pipe=True)
@@ -600,6 +611,11 @@ def run_command(paths, args):
         say(f"lcm {run.url}  run id: the world's")
     else:
         say(f"lcm {run.url}  run id {run.run_id}")
+    if getattr(args, "auth_key", None):
+        say(f"messages signed with {args.auth_key}")
+        if args.world_only or external:
+            for line in auth_cmd.copy_hint(args.auth_key):
+                say(line)
 
     run.install_signal_handlers()
     reason = "signal"
