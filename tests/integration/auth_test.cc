@@ -129,6 +129,14 @@ TEST(Auth, ForgedWronglySignedAndOtherRunsCommandsChangeNothingAndAreCounted) {
   const auto b = world_frames_without_run_id(attacked.log_path());
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "tick " << i;
+
+  // Signing changes no frame: the same run without a key.
+  FleetRun keyless("auth_keyless", RunSpec{"empty"});
+  keyless.start();
+  ASSERT_EQ(keyless.finish(), 0);
+  const auto c = world_frames_without_run_id(keyless.log_path());
+  ASSERT_EQ(a.size(), c.size());
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], c[i]) << "tick " << i;
   EXPECT_TRUE(attacked.leftovers().empty());
 }
 
