@@ -12,13 +12,13 @@
 #include <fleet/robot_sensors_t.hpp>
 #include <fleet/run_control_t.hpp>
 
+#include "agent/agent_auth.h"
 #include "agent/robot_agent.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
 #include "protocol/lanes.h"
 #include "protocol/lcm_connection.h"
-#include "protocol/message_auth.h"
 #include "protocol/wire_codes.h"
 
 namespace fleet::agent {
@@ -39,8 +39,8 @@ class AgentProcess {
         run_id_(options.run_id),
         host_(host_name()),
         pid_(getpid()),
-        robot_(options.robot_id, options.controller, options.params, options.make) {
-    if (!run_id_.empty()) auth_ = protocol::MessageAuth(options.auth_secret, run_id_);
+        robot_(options.robot_id, options.controller, options.params, options.make),
+        auth_(options.auth_secret, options.run_id) {
     control_ = &lcm_.at(options.lcm_url);
     robot_lane_ = control_;  // until WELCOME names the robot's lane
     control_->subscribe(protocol::kControlChannel, &AgentProcess::on_control, this);
@@ -58,7 +58,7 @@ class AgentProcess {
       }
       if (last_heard_us_ == 0 && now - start_us > static_cast<int64_t>(options_.wait_timeout_s * 1e6)) {
         std::fprintf(stderr, "fleet-agent %d: no world answered within %.0f s on %s, exiting%s\n", options_.robot_id,
-                     options_.wait_timeout_s, options_.lcm_url.c_str(), bad_signature_note().c_str());
+                     options_.wait_timeout_s, options_.lcm_url.c_str(), auth_.bad_signature_note().c_str());
         return kAgentExitSilent;
       }
       if (last_heard_us_ != 0 && now - last_heard_us_ > static_cast<int64_t>(options_.silence_timeout_s * 1e6)) {
@@ -81,61 +81,19 @@ class AgentProcess {
     hello.controller = robot_.controller_name();
     hello.pid = pid_;
     hello.host = host_;
-    send(control_, protocol::kHelloChannel, hello);
-  }
-
-  bool keyed() const { return !options_.auth_secret.empty(); }
-
-  template <class Message>
-  void send(lcm::LCM* lane, const std::string& channel, const Message& msg) {
-    if (!keyed()) {
-      lane->publish(channel, &msg);
-      return;
-    }
-    auth_.sign_message(channel, msg, signed_);
-    lane->publish(channel, signed_.data(), static_cast<unsigned int>(signed_.size()));
-  }
-
-  // Keyed: whether `buffer` carries this run's signature (a miss is counted).
-  bool signed_by_world(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    if (auth_.verify(channel, static_cast<const uint8_t*>(buffer->data), buffer->data_size)) return true;
-    ++bad_signatures_;
-    return false;
-  }
-
-  std::string bad_signature_note() const {
-    if (bad_signatures_ == 0) return "";
-    return " (" + std::to_string(bad_signatures_) +
-           " messages had a bad signature: is --auth-key the world's key file?)";
-  }
-
-  // Learns the run id from ANNOUNCE; keyed, only from one signed for that run id.
-  void adopt_run(const fleet::run_control_t& msg, const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    if (!keyed()) {
-      run_id_ = msg.run_id;
-      return;
-    }
-    const protocol::MessageAuth candidate(options_.auth_secret, msg.run_id);
-    if (!candidate.verify(channel, static_cast<const uint8_t*>(buffer->data), buffer->data_size)) {
-      ++bad_signatures_;
-      return;
-    }
-    auth_ = candidate;
-    run_id_ = msg.run_id;
+    auth_.publish(*control_, protocol::kHelloChannel, hello);
   }
 
   void on_control(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     fleet::run_control_t msg;
     if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;  // not ours: ignore
     if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) {
-      adopt_run(msg, buffer, channel);
-      if (run_id_.empty()) return;
-    } else if (msg.run_id != run_id_) {
-      return;
-    } else if (keyed() && !signed_by_world(buffer, channel)) {
+      if (!auth_.adopt(msg.run_id, buffer, channel)) return;
+      run_id_ = msg.run_id;
+    } else if (msg.run_id != run_id_ || !auth_.accepts(buffer, channel)) {
       return;
     }
-    if (!keyed() && protocol::has_auth_trailer(static_cast<const uint8_t*>(buffer->data), buffer->data_size)) {
+    if (auth_.missing_key_for(buffer)) {
       std::fprintf(stderr, "fleet-agent %d: run %s signs its messages: start the agent with --auth-key FILE (the "
                    "world's key file)\n", options_.robot_id, run_id_.c_str());
       exit_code_ = kAgentExitBadInput;
@@ -181,7 +139,7 @@ class AgentProcess {
     fleet::robot_sensors_t msg;
     if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;
     if (msg.run_id != run_id_ || msg.robot_id != options_.robot_id) return;
-    if (keyed() && !signed_by_world(buffer, channel)) return;
+    if (!auth_.accepts(buffer, channel)) return;
     last_heard_us_ = common::monotonic_us();
     if (!welcomed_) return;  // the hello loop is still running; the world re-sends
     const fleet::robot_command_t* command = nullptr;
@@ -192,7 +150,7 @@ class AgentProcess {
       exit_code_ = kAgentExitBadInput;
       return;
     }
-    if (command != nullptr) send(robot_lane_, protocol::command_channel(options_.robot_id), *command);
+    if (command != nullptr) auth_.publish(*robot_lane_, protocol::command_channel(options_.robot_id), *command);
     last_heard_us_ = common::monotonic_us();  // a slow controller's step is not the world's silence
   }
 
@@ -208,9 +166,7 @@ class AgentProcess {
   int64_t last_heard_us_{0};
   int64_t next_hello_us_{0};
   std::optional<int> exit_code_;
-  protocol::MessageAuth auth_;  // keyed: this run's, once its id is known
-  protocol::Bytes signed_;      // reused: the message being published, signed
-  int64_t bad_signatures_{0};
+  AgentAuth auth_;
 };
 
 }  // namespace

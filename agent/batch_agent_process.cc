@@ -12,6 +12,7 @@
 #include <fleet/run_control_t.hpp>
 #include <fleet/sensors_batch_t.hpp>
 
+#include "agent/agent_auth.h"
 #include "agent/robot_agent.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
@@ -33,7 +34,12 @@ std::string host_name() {
 class BatchAgentProcess {
  public:
   BatchAgentProcess(const AgentOptions& options, const std::vector<int>& ids)
-      : options_(options), run_id_(options.run_id), host_(host_name()), pid_(getpid()), first_(ids.front()) {
+      : options_(options),
+        run_id_(options.run_id),
+        host_(host_name()),
+        pid_(getpid()),
+        first_(ids.front()),
+        auth_(options.auth_secret, options.run_id) {
     for (int id : ids) robots_.emplace(id, RobotAgent(id, options.controller, options.params, options.make));
     control_ = &lcm_.at(options.lcm_url);
     lane_ = control_;  // until robot first_'s WELCOME names its lane
@@ -51,8 +57,8 @@ class BatchAgentProcess {
         next_hello_us_ = now + kHelloIntervalUs;
       }
       if (last_heard_us_ == 0 && now - start_us > static_cast<int64_t>(options_.wait_timeout_s * 1e6)) {
-        std::fprintf(stderr, "fleet-agent %s: no world answered within %.0f s on %s, exiting\n", name().c_str(),
-                     options_.wait_timeout_s, options_.lcm_url.c_str());
+        std::fprintf(stderr, "fleet-agent %s: no world answered within %.0f s on %s, exiting%s\n", name().c_str(),
+                     options_.wait_timeout_s, options_.lcm_url.c_str(), auth_.bad_signature_note().c_str());
         return kAgentExitSilent;
       }
       if (last_heard_us_ != 0 && now - last_heard_us_ > static_cast<int64_t>(options_.silence_timeout_s * 1e6)) {
@@ -83,15 +89,25 @@ class BatchAgentProcess {
       hello.host = host_;
       hello.batch_first = first_;
       hello.batch_count = static_cast<int32_t>(robots_.size());
-      control_->publish(protocol::kHelloChannel, &hello);
+      auth_.publish(*control_, protocol::kHelloChannel, hello);
     }
   }
 
-  void on_control(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  void on_control(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     fleet::run_control_t msg;
     if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;
-    if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) run_id_ = msg.run_id;
-    if (msg.run_id != run_id_) return;
+    if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) {
+      if (!auth_.adopt(msg.run_id, buffer, channel)) return;
+      run_id_ = msg.run_id;
+    } else if (msg.run_id != run_id_ || !auth_.accepts(buffer, channel)) {
+      return;
+    }
+    if (auth_.missing_key_for(buffer)) {
+      std::fprintf(stderr, "fleet-agent %s: run %s signs its messages: start the agent with --auth-key FILE (the "
+                   "world's key file)\n", name().c_str(), run_id_.c_str());
+      exit_code_ = kAgentExitBadInput;
+      return;
+    }
     last_heard_us_ = common::monotonic_us();
     auto robot = robots_.find(msg.robot_id);
     const bool for_me = robot != robots_.end() && msg.pid == pid_;
@@ -128,10 +144,10 @@ class BatchAgentProcess {
     lane_->subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
   }
 
-  void on_batch(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  void on_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     fleet::sensors_batch_t batch;
     if (batch.decode(buffer->data, 0, buffer->data_size) < 0) return;
-    if (batch.run_id != run_id_) return;
+    if (batch.run_id != run_id_ || !auth_.accepts(buffer, channel)) return;
     last_heard_us_ = common::monotonic_us();
     fleet::commands_batch_t& out = commands_;  // reused
     out.commands.clear();
@@ -152,7 +168,7 @@ class BatchAgentProcess {
     out.tick = batch.tick;
     out.batch_first = first_;
     out.num_commands = static_cast<int32_t>(out.commands.size());
-    lane_->publish(protocol::command_batch_channel(first_), &out);
+    auth_.publish(*lane_, protocol::command_batch_channel(first_), out);
     // The world spoke when the batch came; the time spent computing 250 answers is not its silence.
     last_heard_us_ = common::monotonic_us();
   }
@@ -171,6 +187,7 @@ class BatchAgentProcess {
   int64_t last_heard_us_{0};
   int64_t next_hello_us_{0};
   std::optional<int> exit_code_;
+  AgentAuth auth_;
 };
 
 }  // namespace

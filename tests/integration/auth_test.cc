@@ -4,6 +4,7 @@
 // or none cannot join; a bad key file is one line and exit 2.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -173,6 +174,30 @@ TEST(Auth, ReplayedCommandsOfEarlierTicksAreRejectedAsStale) {
   EXPECT_EQ(summary["outcome"], "timeout") << summary.dump(2);
   EXPECT_GT(summary["robots"][0]["path_length_m"].get<double>(), 0.0);
   EXPECT_GT(summary["rejected_messages"]["stale_tick"].get<int>(), 20) << summary["rejected_messages"].dump();
+  EXPECT_TRUE(run.leftovers().empty());
+}
+
+// fleet-agent --ids: the batched sensor and command messages are signed too.
+TEST(Auth, ABatchedAgentSignsAndVerifiesItsBatches) {
+  const std::string keys = fresh_dir("auth_batched_keys");
+  const std::string key = write_key(keys, "fleet.key", kKeyText, 0600);
+  RunSpec spec{"swap_2", 2, {"--auth-key", key, "--max-time", "10"}};
+  spec.skip_agents = {0, 1};
+  FleetRun run("auth_batched", spec);
+  run.start();
+  std::vector<std::string> argv = run.agent_command(0);
+  const auto id = std::find(argv.begin(), argv.end(), "--id");
+  ASSERT_NE(id, argv.end());
+  *id = "--ids";
+  *(id + 1) = "0-1";
+  argv.insert(argv.end(), {"--auth-key", key});
+  Child agent(argv, run.dir() + "/logs/agent-0-1.log");
+  ASSERT_EQ(run.finish(), 0);
+  EXPECT_EQ(agent.wait_for(10.0).value_or(-1), 0) << read_file(run.dir() + "/logs/agent-0-1.log");
+  const auto summary = run.summary();
+  EXPECT_EQ(summary["rejected_messages"]["bad_signature"], 0) << summary.dump(2);
+  EXPECT_GT(summary["robots"][0]["path_length_m"].get<double>(), 1.0) << summary.dump(2);
+  EXPECT_GT(summary["robots"][1]["path_length_m"].get<double>(), 1.0) << summary.dump(2);
   EXPECT_TRUE(run.leftovers().empty());
 }
 

@@ -4,8 +4,8 @@ import argparse
 import subprocess
 import sys
 
-from . import (auth_cmd, bench_cmd, compare_cmd, export_cmd, render_cmd, resim_cmd, run_cmd, scenarios_cmd,
-               setup_cmd, spy_cmd, stress_cmd)
+from . import (auth_cmd, bench_cmd, compare_cmd, export_cmd, render_cmd, resim_cmd, run_cmd,
+               scenarios_cmd, setup_cmd, spy_cmd, stress_cmd)
 from .errors import EXIT_USAGE, FleetError
 from .fd_limit import MAX_LANES
 from .paths import Paths
