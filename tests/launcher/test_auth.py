@@ -85,6 +85,9 @@ class KeyFiles(LauncherTestCase):
         self.assertEqual(again.returncode, 2)
         self.assertIn("exists", again.stderr)
         self.assertEqual(path.read_text(), before)
+        bare = self.fleet("keygen")
+        self.assertEqual((bare.returncode, bare.stdout, bare.stderr.strip()),
+                         (2, "", "keygen: needs FILE (usage: tools/fleet keygen FILE)"))
 
     def test_run_hands_the_key_to_the_world_and_every_agent(self):
         key = self.write("fleet.key", KEY_TEXT, 0o600)

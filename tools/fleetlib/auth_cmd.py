@@ -58,11 +58,11 @@ def copy_hint(path):
 
 
 def keygen_command(_paths, argv):
-    if not argv or argv[0] in ("-h", "--help"):
+    if argv and argv[0] in ("-h", "--help"):
         print(KEYGEN_HELP)
-        if not argv:
-            raise FleetError("keygen needs FILE", EXIT_USAGE)
         return 0
+    if not argv:
+        raise FleetError("needs FILE (usage: tools/fleet keygen FILE)", EXIT_USAGE)
     if len(argv) != 1:
         raise FleetError(f"keygen takes one FILE (got {' '.join(argv)})", EXIT_USAGE)
     path = argv[0]
