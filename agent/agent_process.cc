@@ -12,6 +12,7 @@
 #include <fleet/robot_sensors_t.hpp>
 #include <fleet/run_control_t.hpp>
 
+#include "agent/agent_auth.h"
 #include "agent/robot_agent.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
@@ -38,7 +39,8 @@ class AgentProcess {
         run_id_(options.run_id),
         host_(host_name()),
         pid_(getpid()),
-        robot_(options.robot_id, options.controller, options.params, options.make) {
+        robot_(options.robot_id, options.controller, options.params, options.make),
+        auth_(options.auth_secret, options.run_id) {
     control_ = &lcm_.at(options.lcm_url);
     robot_lane_ = control_;  // until WELCOME names the robot's lane
     control_->subscribe(protocol::kControlChannel, &AgentProcess::on_control, this);
@@ -55,8 +57,8 @@ class AgentProcess {
         next_hello_us_ = now + kHelloIntervalUs;
       }
       if (last_heard_us_ == 0 && now - start_us > static_cast<int64_t>(options_.wait_timeout_s * 1e6)) {
-        std::fprintf(stderr, "fleet-agent %d: no world answered within %.0f s on %s, exiting\n", options_.robot_id,
-                     options_.wait_timeout_s, options_.lcm_url.c_str());
+        std::fprintf(stderr, "fleet-agent %d: no world answered within %.0f s on %s, exiting%s\n", options_.robot_id,
+                     options_.wait_timeout_s, options_.lcm_url.c_str(), auth_.bad_signature_note().c_str());
         return kAgentExitSilent;
       }
       if (last_heard_us_ != 0 && now - last_heard_us_ > static_cast<int64_t>(options_.silence_timeout_s * 1e6)) {
@@ -79,14 +81,24 @@ class AgentProcess {
     hello.controller = robot_.controller_name();
     hello.pid = pid_;
     hello.host = host_;
-    control_->publish(protocol::kHelloChannel, &hello);
+    auth_.publish(*control_, protocol::kHelloChannel, hello);
   }
 
-  void on_control(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  void on_control(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     fleet::run_control_t msg;
     if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;  // not ours: ignore
-    if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) run_id_ = msg.run_id;
-    if (msg.run_id != run_id_) return;
+    if (run_id_.empty() && msg.kind == fleet::run_control_t::ANNOUNCE) {
+      if (!auth_.adopt(msg.run_id, buffer, channel)) return;
+      run_id_ = msg.run_id;
+    } else if (msg.run_id != run_id_ || !auth_.accepts(buffer, channel)) {
+      return;
+    }
+    if (auth_.missing_key_for(buffer)) {
+      std::fprintf(stderr, "fleet-agent %d: run %s signs its messages: start the agent with --auth-key FILE (the "
+                   "world's key file)\n", options_.robot_id, run_id_.c_str());
+      exit_code_ = kAgentExitBadInput;
+      return;
+    }
     last_heard_us_ = common::monotonic_us();
     const bool for_me = msg.robot_id == options_.robot_id && msg.pid == pid_;
     if (msg.kind == fleet::run_control_t::WELCOME && for_me && !welcomed_) {
@@ -123,10 +135,11 @@ class AgentProcess {
     std::fflush(stdout);
   }
 
-  void on_sensors(const lcm::ReceiveBuffer* buffer, const std::string&) {
+  void on_sensors(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     fleet::robot_sensors_t msg;
     if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;
     if (msg.run_id != run_id_ || msg.robot_id != options_.robot_id) return;
+    if (!auth_.accepts(buffer, channel)) return;
     last_heard_us_ = common::monotonic_us();
     if (!welcomed_) return;  // the hello loop is still running; the world re-sends
     const fleet::robot_command_t* command = nullptr;
@@ -137,7 +150,7 @@ class AgentProcess {
       exit_code_ = kAgentExitBadInput;
       return;
     }
-    if (command != nullptr) robot_lane_->publish(protocol::command_channel(options_.robot_id), command);
+    if (command != nullptr) auth_.publish(*robot_lane_, protocol::command_channel(options_.robot_id), *command);
     last_heard_us_ = common::monotonic_us();  // a slow controller's step is not the world's silence
   }
 
@@ -153,6 +166,7 @@ class AgentProcess {
   int64_t last_heard_us_{0};
   int64_t next_hello_us_{0};
   std::optional<int> exit_code_;
+  AgentAuth auth_;
 };
 
 }  // namespace
