@@ -41,6 +41,7 @@ class FaultBus::Filter : public RunInbox {
   }
   void on_undecodable() override { inbox_.on_undecodable(); }
   void on_silent(int robot_id) override { inbox_.on_silent(robot_id); }
+  void on_bad_signature() override { inbox_.on_bad_signature(); }
 
  private:
   FaultBus& bus_;
@@ -136,6 +137,7 @@ void FaultBus::release_reordered_sensors() {
 // ---- commands, on their way in -------------------------------------------------------------
 void FaultBus::wait(int timeout_ms, RunInbox& inbox) {
   bool delivered = false;
+  for (; held_bad_signatures_ > 0; --held_bad_signatures_) inbox.on_bad_signature();
   while (!buffered_.empty()) {  // what came while a restart held the boundary
     const Buffered b = buffered_.front();
     buffered_.pop_front();
@@ -329,6 +331,7 @@ void FaultBus::await_rejoin(int robot_id, int32_t old_pid) {
     }
     void on_undecodable() override {}
     void on_silent(int) override {}  // only a replay says so, and a replay injects no faults
+    void on_bad_signature() override { ++bus_.held_bad_signatures_; }  // counted at the next wait
     bool came{false};
 
    private:

@@ -107,6 +107,7 @@ class FaultBus : public RunBus {
   std::vector<HeldSensors> held_sensors_;
   std::vector<HeldCommand> held_commands_;
   std::deque<Buffered> buffered_;
+  int64_t held_bad_signatures_{0};  // forged messages that came while a restart held the boundary
   std::vector<std::vector<Known>> hellos_;    // by robot id: the agents that said hello
   std::vector<int> frozen_;                    // robots whose agent is stopped: thawed at STOP at the latest
   std::vector<int> killed_;                    // robots whose agent was killed: only they are restarted
