@@ -42,6 +42,7 @@ SCALE_ROBOTS = 1000
 SCALE_ROBOTS_PER_AGENT = 250
 SCALE_MAX_TIME_S = 5.0
 SCALE_CONTROLLER = "thesis"
+SCALE_DEADLINE_MS = 10000.0
 
 
 def scale_figures(log_row, batched, processes):

@@ -265,7 +265,10 @@ def measure_scale_run(runner, name, per_agent):
         shutil.rmtree(run_dir)
     argv = [sys.executable, str(runner.paths.root / "tools" / "fleet"), "run", bench.SCENARIO,
             "--agents", str(bench.SCALE_ROBOTS), "--max-time", f"{bench.SCALE_MAX_TIME_S:g}",
-            "--controller", bench.SCALE_CONTROLLER, "--out", str(run_dir), "--timeout", "900"]
+            "--controller", bench.SCALE_CONTROLLER, "--out", str(run_dir), "--timeout", "900",
+            # 1000 processes on a few cores cannot all answer within 250 ms: the row measures
+            # throughput with no robot braked, so a tick may wait this long
+            "--deadline-ms", f"{bench.SCALE_DEADLINE_MS:g}"]
     if per_agent > 1:
         argv += ["--robots-per-agent", str(per_agent)]
     runner.run(f"lockstep {bench.SCALE_ROBOTS} robots, {per_agent} per agent", argv, 960.0,
