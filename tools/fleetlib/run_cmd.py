@@ -285,6 +285,8 @@ class Run:
             argv += ["--max-time", f"{args.max_time:g}"]
         argv += scenario_overrides(args)
         argv += ["--lcm-url", self.url, "--run-id", self.run_id, "--lanes", str(self.lanes)]
+        if robots > 100:  # starting N agent processes takes about 40 ms each on 2 cores
+            argv += ["--hello-timeout", f"{30.0 + 0.1 * robots:g}"]
         if getattr(args, "deadline_ms", None) is not None:
             argv += ["--deadline-ms", f"{args.deadline_ms:g}"]
         argv += self.auth_argv()
