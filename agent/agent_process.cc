@@ -26,18 +26,12 @@ namespace {
 
 constexpr int64_t kHelloIntervalUs = 200000;
 
-std::string host_name() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
-
 class AgentProcess {
  public:
   explicit AgentProcess(const AgentOptions& options)
       : options_(options),
         run_id_(options.run_id),
-        host_(host_name()),
+        host_(common::host_name()),
         pid_(getpid()),
         robot_(options.robot_id, options.controller, options.params, options.make),
         auth_(options.auth_secret, options.run_id) {

@@ -25,18 +25,12 @@ namespace {
 
 constexpr int64_t kHelloIntervalUs = 200000;
 
-std::string host_name() {
-  char name[256] = {};
-  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
-
 class BatchAgentProcess {
  public:
   BatchAgentProcess(const AgentOptions& options, const std::vector<int>& ids)
       : options_(options),
         run_id_(options.run_id),
-        host_(host_name()),
+        host_(common::host_name()),
         pid_(getpid()),
         first_(ids.front()),
         auth_(options.auth_secret, options.run_id) {

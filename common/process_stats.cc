@@ -1,5 +1,7 @@
 #include "common/process_stats.h"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
 
@@ -12,6 +14,12 @@ double peak_rss_mb() {
     if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;  // "VmHWM:  1234 kB"
   }
   return 0.0;
+}
+
+std::string host_name() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
 }
 
 }  // namespace fleet::common

@@ -4,6 +4,19 @@
 
 namespace fleet::inproc {
 
+fleet::hello_t in_process_hello(const fleet::run_control_t& announce, int robot_id, const std::string& controller,
+                                const InprocAgents& agents) {
+  fleet::hello_t hello{};
+  hello.utime = announce.utime;
+  hello.run_id = announce.run_id;
+  hello.tick = -1;
+  hello.robot_id = static_cast<int32_t>(robot_id);
+  hello.controller = controller;
+  hello.pid = agents.pid;
+  hello.host = agents.host;
+  return hello;
+}
+
 InprocBus::InprocBus(sim::RunBus& outside, int robot_count, const InprocAgents& agents)
     : outside_(outside), options_(agents), said_hello_(static_cast<size_t>(robot_count), false) {
   robots_.reserve(static_cast<size_t>(robot_count));
@@ -27,15 +40,7 @@ void InprocBus::publish_control(const fleet::run_control_t& msg) {
     for (size_t id = 0; id < robots_.size(); ++id) {
       if (said_hello_[id]) continue;
       said_hello_[id] = true;
-      fleet::hello_t hello{};
-      hello.utime = msg.utime;
-      hello.run_id = msg.run_id;
-      hello.tick = -1;
-      hello.robot_id = static_cast<int32_t>(id);
-      hello.controller = robots_[id].controller_name();
-      hello.pid = options_.pid;
-      hello.host = options_.host;
-      hellos_.push_back(hello);
+      hellos_.push_back(in_process_hello(msg, static_cast<int>(id), robots_[id].controller_name(), options_));
     }
   } else if (msg.kind == fleet::run_control_t::WELCOME && msg.robot_id >= 0 &&
              msg.robot_id < static_cast<int>(robots_.size())) {

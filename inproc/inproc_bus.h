@@ -23,6 +23,10 @@ struct InprocAgents {
   std::string host;
 };
 
+// The hello an in-process agent says for `robot_id` on hearing `announce`.
+fleet::hello_t in_process_hello(const fleet::run_control_t& announce, int robot_id, const std::string& controller,
+                                const InprocAgents& agents);
+
 class InprocBus : public sim::RunBus {
  public:
   // Throws std::invalid_argument (from a robot's WELCOME or first sensor message)

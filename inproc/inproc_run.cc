@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "common/process_stats.h"
 #include "inproc/replay_log.h"
 #include "sim/runner/lcm_run_bus.h"
 #include "sim/runner/world_process.h"
@@ -15,10 +16,7 @@ namespace {
 
 void name_this_process(InprocAgents& agents) {
   agents.pid = static_cast<int32_t>(getpid());
-  if (agents.host.empty()) {
-    char name[256] = {};
-    agents.host = gethostname(name, sizeof(name) - 1) == 0 ? name : "unknown";
-  }
+  if (agents.host.empty()) agents.host = common::host_name();
 }
 
 }  // namespace

@@ -54,16 +54,10 @@ void ReplayBus::publish_control(const fleet::run_control_t& msg) {
     for (size_t id = 0; id < said_hello_.size(); ++id) {
       if (said_hello_[id]) continue;
       said_hello_[id] = true;
-      fleet::hello_t hello{};
-      hello.utime = msg.utime;
-      hello.run_id = msg.run_id;
-      hello.tick = -1;
-      hello.robot_id = static_cast<int32_t>(id);
       const auto agent = agents_.find(static_cast<int>(id));
-      hello.controller = agent != agents_.end() ? agent->second.controller_name() : "replay";
-      hello.pid = takeover_.agents.pid;
-      hello.host = takeover_.agents.host;
-      hellos_.push_back(hello);
+      hellos_.push_back(in_process_hello(msg, static_cast<int>(id),
+                                         agent != agents_.end() ? agent->second.controller_name() : "replay",
+                                         takeover_.agents));
     }
   } else if (msg.kind == fleet::run_control_t::WELCOME) {
     const auto agent = agents_.find(msg.robot_id);
