@@ -457,7 +457,7 @@ void RunCoordinator::fill_rays(const std::vector<RayHit>& hits, std::vector<flee
 }
 
 void RunCoordinator::publish_world() {
-  loop_.world().snapshot(bodies_);
+  loop_.world().snapshot_moving(bodies_);  // the statics are in FLEET_SCENE
   fleet::world_state_t& msg = world_msg_;
   msg.utime = sim_utime(loop_.world().sim_time_s());
   msg.run_id = options_.run_id;
@@ -466,11 +466,8 @@ void RunCoordinator::publish_world() {
   msg.scenario = scenario_.name;
   msg.arena_x_m = static_cast<float>(scenario_.arena.size_x_m);
   msg.arena_y_m = static_cast<float>(scenario_.arena.size_y_m);
-  msg.bodies.clear();  // what moves; the statics are in FLEET_SCENE
-  for (const BodySnapshot& b : bodies_) {
-    if (b.tag.kind == BodyKind::kStatic) continue;
-    msg.bodies.push_back(to_wire_body(b, loop_.world()));
-  }
+  msg.bodies.clear();
+  for (const BodySnapshot& b : bodies_) msg.bodies.push_back(to_wire_body(b, loop_.world()));
   msg.num_bodies = static_cast<int32_t>(msg.bodies.size());
   msg.robots.resize(agents_.size());
   for (size_t i = 0; i < agents_.size(); ++i) {
@@ -500,10 +497,7 @@ void RunCoordinator::publish_scene() {
     msg.seed = static_cast<int64_t>(scenario_.seed);
     msg.arena_x_m = static_cast<float>(scenario_.arena.size_x_m);
     msg.arena_y_m = static_cast<float>(scenario_.arena.size_y_m);
-    loop_.world().snapshot(bodies_);
-    for (const BodySnapshot& b : bodies_) {
-      if (b.tag.kind == BodyKind::kStatic) msg.statics.push_back(to_wire_body(b, loop_.world()));
-    }
+    for (const BodySnapshot& b : loop_.world().statics()) msg.statics.push_back(to_wire_body(b, loop_.world()));
     msg.num_statics = static_cast<int32_t>(msg.statics.size());
     msg.scenario_file = options_.scenario_file;
     msg.scenario_text = options_.scenario_text;

@@ -635,9 +635,16 @@ void World::pedestrians_near(int robot_id, double within_m, std::vector<std::pai
 }
 
 void World::snapshot(std::vector<BodySnapshot>& bodies) const {
+  bodies.assign(statics_.begin(), statics_.end());
+  append_moving(bodies);
+}
+
+void World::snapshot_moving(std::vector<BodySnapshot>& bodies) const {
   bodies.clear();
-  bodies.reserve(statics_.size() + moving_.size() + robots_.size());
-  bodies.insert(bodies.end(), statics_.begin(), statics_.end());
+  append_moving(bodies);
+}
+
+void World::append_moving(std::vector<BodySnapshot>& bodies) const {
   for (const Moving& m : moving_) {
     const dReal* p = dBodyGetPosition(m.body);
     bodies.push_back({*m.tag, {p[0], p[1], p[2]}, 0.0, m.half_extents_m});

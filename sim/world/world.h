@@ -114,7 +114,11 @@ class World {
   // Collisions that began in the last step.
   const std::vector<Collision>& collisions() const { return collisions_; }
 
+  // Every body: the statics, then moving obstacles, then robots.
   void snapshot(std::vector<BodySnapshot>& bodies) const;
+  // What never moves (walls, static boxes), and what moves (the rest of snapshot()).
+  const std::vector<BodySnapshot>& statics() const { return statics_; }
+  void snapshot_moving(std::vector<BodySnapshot>& bodies) const;
 
   // Pedestrians are moving obstacles (BodyKind::kMoving, so rays and
   // contacts see them as such) driven by the social force model.
@@ -142,6 +146,7 @@ class World {
   void on_near(dxGeom* o1, dxGeom* o2);
   void apply_velocity_motor(Robot& r);
   void add_static_box(const BoxSpec& box);
+  void append_moving(std::vector<BodySnapshot>& bodies) const;
   void refresh_body_grid();
   // Whether moving obstacle `index`'s next step would run into another moving obstacle.
   bool moving_blocked(size_t index);
