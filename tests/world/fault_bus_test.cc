@@ -11,6 +11,7 @@
 
 #include "sim/runner/fault_bus.h"
 #include "sim/runner/run_coordinator.h"
+#include "tests/world/timed_messages.h"
 #include "sim/scenario/scenario_parser.h"
 
 namespace fleet::sim {
@@ -103,22 +104,7 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
         agents[i].hello_at_us = -1;
       }
     }
-    const int64_t until = now + timeout_ms * kMs;
-    std::stable_sort(pending.begin(), pending.end(), [](const Pending& x, const Pending& y) { return x.at < y.at; });
-    if (pending.empty() || pending.front().at > until) {
-      now = until;
-      return;
-    }
-    now = std::max(now, pending.front().at);
-    while (!pending.empty() && pending.front().at <= now) {
-      const Pending p = pending.front();
-      pending.erase(pending.begin());
-      if (p.is_hello) {
-        inbox.on_hello(p.hello);
-      } else {
-        inbox.on_command(p.command, p.command.robot_id);
-      }
-    }
+    now = pending.deliver(now, timeout_ms * kMs, inbox);
   }
 
   int count(int8_t kind, int robot = -2) const {
@@ -151,12 +137,6 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
   std::vector<int64_t> heartbeats;  // when
 
  private:
-  struct Pending {
-    int64_t at;
-    bool is_hello;
-    fleet::hello_t hello{};
-    fleet::robot_command_t command;
-  };
   void answer(const fleet::robot_sensors_t& msg) {
     fleet::robot_command_t c;
     c.utime = msg.utime;
@@ -168,7 +148,7 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
     c.linear_damping = 1.0;
     c.mode = fleet::robot_command_t::MODE_FORCE;
     c.behavior = fleet::robot_command_t::BEHAVIOR_GOAL_SEEKING;
-    pending.push_back({now + kMs, false, {}, c});
+    pending.command(now + kMs, c);
   }
   void hello(int id, int64_t at) {
     fleet::hello_t h{};
@@ -178,9 +158,9 @@ class ScriptedBus : public RunBus, public RunClock, public AgentControl {
     h.host = "host";
     h.controller = "scripted";
     h.tick = -1;
-    pending.push_back({at, true, h, {}});
+    pending.hello(at, h);
   }
-  std::vector<Pending> pending;
+  testing::TimedMessages pending;
 };
 
 struct Outcome {

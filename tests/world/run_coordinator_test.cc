@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/runner/run_coordinator.h"
+#include "tests/world/timed_messages.h"
 #include "sim/scenario/scenario_parser.h"
 
 namespace fleet::sim {
@@ -83,7 +84,7 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
     c.linear_damping = 1.0;
     c.mode = fleet::robot_command_t::MODE_FORCE;
     c.behavior = fleet::robot_command_t::BEHAVIOR_GOAL_SEEKING;
-    pending.push_back({at, false, {}, c});
+    pending.command(at, c);
   }
   void publish_world(const fleet::world_state_t& msg) override { frames.push_back(msg); }
   void publish_scene(const fleet::scene_t& msg) override { scenes.push_back(msg); }
@@ -114,26 +115,12 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
         schedule_hello(static_cast<int>(i), run_id, at);
       }
     }
-    std::stable_sort(pending.begin(), pending.end(), [](const Pending& x, const Pending& y) { return x.at < y.at; });
-    if (pending.empty() || pending.front().at > until) {
-      now = until;
-      return;
-    }
-    now = std::max(now, pending.front().at);
-    while (!pending.empty() && pending.front().at <= now) {
-      const Pending p = pending.front();
-      pending.erase(pending.begin());
-      if (p.is_hello) {
-        inbox.on_hello(p.hello);
-      } else {
-        inbox.on_command(p.command, p.command.robot_id);
-      }
-    }
+    now = pending.deliver(now, timeout_ms * kMs, inbox);
   }
 
   // Delivers a message of the test's own at the next wait.
-  void inject_command(const fleet::robot_command_t& c) { pending.push_back({now, false, {}, c}); }
-  void inject_hello(const fleet::hello_t& h, int64_t at = -1) { pending.push_back({at < 0 ? now : at, true, h, {}}); }
+  void inject_command(const fleet::robot_command_t& c) { pending.command(now, c); }
+  void inject_hello(const fleet::hello_t& h, int64_t at = -1) { pending.hello(at < 0 ? now : at, h); }
 
   int count_events(int8_t kind, int robot = -2) const {
     return static_cast<int>(std::count_if(events.begin(), events.end(), [&](const fleet::fleet_event_t& e) {
@@ -157,12 +144,6 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
   std::vector<std::string> warned;
 
  private:
-  struct Pending {
-    int64_t at;
-    bool is_hello;
-    fleet::hello_t hello{};
-    fleet::robot_command_t command;
-  };
   void schedule_hello(int id, const std::string& rid, int64_t at = -1) {
     fleet::hello_t h{};
     h.run_id = rid;
@@ -171,9 +152,9 @@ class FakeBus : public RunBus, public RunClock, public RunConsole {
     h.host = "host";
     h.controller = "scripted";
     h.tick = -1;
-    pending.push_back({at < 0 ? now + agents[static_cast<size_t>(id)].latency_us : at, true, h, {}});
+    pending.hello(at < 0 ? now + agents[static_cast<size_t>(id)].latency_us : at, h);
   }
-  std::vector<Pending> pending;
+  testing::TimedMessages pending;
 };
 
 ProcessOptions options(const FakeBus& bus) {
