@@ -371,6 +371,13 @@ void FleetController::replan(const Observation& o) {
   query.goal_slack_m = std::max(0.5, p.goal_tolerance_m + 1.0);
   query.near_cost = p.plan_near_cost;
   path_ = plan_path(*map_, query);
+  if (path_.empty() && map_->guessed_cells() > 0) {
+    // The cells a stall guessed blocked may be what closed the last way (a
+    // robot wedged in a gap marks the gap): forget the guesses, keep what the
+    // rays saw.
+    map_->clear_guesses();
+    path_ = plan_path(*map_, query);
+  }
   path_index_ = 0;
   path_length_to_.assign(path_.size(), 0.0);
   for (size_t i = 1; i < path_.size(); ++i) {
@@ -380,8 +387,10 @@ void FleetController::replan(const Observation& o) {
   replan_ticks_left_ = std::max<int64_t>(1, std::lround(p.plan_replan_s / p.control_dt_s));
   // No way on the map: the reactive controller drives; look again a little later.
   retry_ticks_left_ = path_.empty() ? std::max<int64_t>(1, std::lround(5.0 / p.control_dt_s)) : 0;
+  // A new way starts a new record of progress along it, but not a new stall
+  // clock: re-planned every plan_replan_s while the rays file new hits of what
+  // the robot is wedged against, it would otherwise never count as stalled.
   way_best_remaining_m_ = -1.0;
-  way_stall_ticks_ = 0;
 }
 
 Eigen::Vector2d FleetController::lane_shift(const Eigen::Vector2d& carrot_m, const Observation& o) const {
@@ -433,9 +442,11 @@ bool FleetController::update_way(const Observation& o) {
   // just ahead of the front face counts as blocked, and the way is planned anew.
   const double remaining_m = way_remaining_m(position);
   if (way_best_remaining_m_ < 0.0 || remaining_m < way_best_remaining_m_ - p.progress_eps_m) {
-    if (way_best_remaining_m_ >= 0.0) stalls_ = 0;  // real progress, not a fresh way
+    if (way_best_remaining_m_ >= 0.0) {  // real progress, not a fresh way
+      stalls_ = 0;
+      way_stall_ticks_ = 0;
+    }
     way_best_remaining_m_ = remaining_m;
-    way_stall_ticks_ = 0;
   } else if (moving_action_ == MovingAction::kNone &&
              ++way_stall_ticks_ * p.control_dt_s > p.plan_stuck_s) {
     // Held up with no static hit near enough to explain it, or held up again
@@ -455,9 +466,10 @@ bool FleetController::update_way(const Observation& o) {
     const double ahead_m = p.robot_half_extent_m + 0.5 * p.plan_cell_m;
     for (double y = -p.robot_half_extent_m; !seen_near && y <= p.robot_half_extent_m + 1e-9;
          y += 0.5 * p.plan_cell_m) {
-      map_->mark_occupied(position + Eigen::Vector2d(c * ahead_m - s * y, s * ahead_m + c * y));
+      map_->mark_guessed(position + Eigen::Vector2d(c * ahead_m - s * y, s * ahead_m + c * y));
     }
     const int stalls = stalls_;
+    way_stall_ticks_ = 0;
     replan(o);
     stalls_ = stalls;  // replan() resets the progress record, not the count of stalls
     if (path_.empty()) return false;

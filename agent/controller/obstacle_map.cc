@@ -5,20 +5,6 @@
 #include <limits>
 
 namespace fleet::agent {
-namespace {
-
-std::vector<Eigen::Vector2i> disk_offsets(double radius_m, double cell_m) {
-  std::vector<Eigen::Vector2i> offsets;
-  const int reach = static_cast<int>(std::ceil(radius_m / cell_m));
-  for (int dy = -reach; dy <= reach; ++dy) {
-    for (int dx = -reach; dx <= reach; ++dx) {
-      if (std::hypot(dx, dy) * cell_m <= radius_m + 1e-9) offsets.emplace_back(dx, dy);
-    }
-  }
-  return offsets;
-}
-
-}  // namespace
 
 ObstacleMap::ObstacleMap(const Eigen::Vector2d& start_m, const Eigen::Vector2d& goal_m, const ObstacleMapSpec& spec) {
   const Eigen::Vector2d lo = start_m.cwiseMin(goal_m) - Eigen::Vector2d::Constant(spec.margin_m);
@@ -32,12 +18,13 @@ ObstacleMap::ObstacleMap(const Eigen::Vector2d& start_m, const Eigen::Vector2d& 
   origin_m_ = lo;
   const size_t cells = static_cast<size_t>(width_) * static_cast<size_t>(height_);
   hit_index_.assign(cells, -1);
+  guess_flag_.assign(cells, 0);
   hard_count_.assign(cells, 0);
   close_count_.assign(cells, 0);
   soft_count_.assign(cells, 0);
-  hard_offsets_ = disk_offsets(spec.hard_radius_m, cell_m_);
-  close_offsets_ = disk_offsets(std::max(spec.close_radius_m, spec.hard_radius_m), cell_m_);
-  soft_offsets_ = disk_offsets(std::max(spec.soft_radius_m, spec.hard_radius_m), cell_m_);
+  hard_radius_m_ = spec.hard_radius_m;
+  close_radius_m_ = std::max(spec.close_radius_m, spec.hard_radius_m);
+  soft_radius_m_ = std::max(spec.soft_radius_m, close_radius_m_);
 }
 
 Eigen::Vector2i ObstacleMap::cell_of(const Eigen::Vector2d& point_m) const {
@@ -49,27 +36,66 @@ Eigen::Vector2d ObstacleMap::centre_of(int ix, int iy) const {
   return origin_m_ + cell_m_ * Eigen::Vector2d(ix + 0.5, iy + 0.5);
 }
 
-void ObstacleMap::add_disk(int ix, int iy, const std::vector<Eigen::Vector2i>& offsets, std::vector<uint16_t>& counts) {
-  for (const Eigen::Vector2i& d : offsets) {
-    const int x = ix + d.x();
-    const int y = iy + d.y();
-    if (!inside(x, y)) continue;
-    uint16_t& count = counts[index(x, y)];
-    if (count < std::numeric_limits<uint16_t>::max()) ++count;
+void ObstacleMap::count_disks(int ix, int iy, int delta) {
+  // Distances between cell centres: a hit anywhere in a cell counts as its centre.
+  const Eigen::Vector2d point_m = centre_of(ix, iy);
+  const Eigen::Vector2i lo = cell_of(point_m - Eigen::Vector2d::Constant(soft_radius_m_));
+  const Eigen::Vector2i hi = cell_of(point_m + Eigen::Vector2d::Constant(soft_radius_m_));
+  const double hard2 = hard_radius_m_ * hard_radius_m_ + 1e-9;
+  const double close2 = close_radius_m_ * close_radius_m_ + 1e-9;
+  const double soft2 = soft_radius_m_ * soft_radius_m_ + 1e-9;
+  const auto bump = [delta](uint16_t& count) {
+    if (count == std::numeric_limits<uint16_t>::max()) return;  // saturated: stays
+    if (delta > 0) ++count;
+    else if (count > 0) --count;
+  };
+  for (int y = std::max(0, lo.y()); y <= std::min(height_ - 1, hi.y()); ++y) {
+    for (int x = std::max(0, lo.x()); x <= std::min(width_ - 1, hi.x()); ++x) {
+      const double d2 = (centre_of(x, y) - point_m).squaredNorm();
+      if (d2 > soft2) continue;
+      const size_t i = index(x, y);
+      bump(soft_count_[i]);
+      if (d2 <= close2) bump(close_count_[i]);
+      if (d2 <= hard2) bump(hard_count_[i]);
+    }
   }
+}
+
+bool ObstacleMap::mark_guessed(const Eigen::Vector2d& point_m) {
+  if (!mark_occupied(point_m)) return false;
+  const Eigen::Vector2i cell = cell_of(point_m);
+  const size_t i = index(cell.x(), cell.y());
+  guess_flag_[i] = 1;
+  guessed_.push_back(i);
+  return true;
+}
+
+int ObstacleMap::clear_guesses() {
+  int freed = 0;
+  for (const size_t i : guessed_) {
+    if (!guess_flag_[i]) continue;  // seen by a ray since
+    guess_flag_[i] = 0;
+    count_disks(static_cast<int>(i % static_cast<size_t>(width_)), static_cast<int>(i / static_cast<size_t>(width_)), -1);
+    hit_index_[i] = -1;  // its point stays in hits_, unreferenced
+    --occupied_total_;
+    ++freed;
+  }
+  guessed_.clear();
+  return freed;
 }
 
 bool ObstacleMap::mark_occupied(const Eigen::Vector2d& point_m) {
   const Eigen::Vector2i cell = cell_of(point_m);
   if (!inside(cell.x(), cell.y())) return false;
   int32_t& hit = hit_index_[index(cell.x(), cell.y())];
-  if (hit >= 0) return false;
+  if (hit >= 0) {
+    guess_flag_[index(cell.x(), cell.y())] = 0;  // seen now, whether guessed before or not
+    return false;
+  }
   hit = static_cast<int32_t>(hits_.size());
   hits_.push_back(point_m);
   ++occupied_total_;
-  add_disk(cell.x(), cell.y(), hard_offsets_, hard_count_);
-  add_disk(cell.x(), cell.y(), close_offsets_, close_count_);
-  add_disk(cell.x(), cell.y(), soft_offsets_, soft_count_);
+  count_disks(cell.x(), cell.y(), +1);
   return true;
 }
 

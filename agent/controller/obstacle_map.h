@@ -35,6 +35,13 @@ class ObstacleMap {
   bool add_static_hits(const Observation& observation);
   // Marks the cell of a world point occupied (no-op outside the map). Returns true when new.
   bool mark_occupied(const Eigen::Vector2d& point_m);
+  // Marks it occupied as a guess (something the rays did not see, inferred from
+  // a stall): a ray's hit in the cell later makes it seen; clear_guesses()
+  // frees the cells still guessed. Returns true when new.
+  bool mark_guessed(const Eigen::Vector2d& point_m);
+  // Frees every cell occupied only by a guess; returns how many.
+  int clear_guesses();
+  int64_t guessed_cells() const { return static_cast<int64_t>(guessed_.size()); }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -55,7 +62,9 @@ class ObstacleMap {
 
  private:
   size_t index(int ix, int iy) const { return static_cast<size_t>(iy) * static_cast<size_t>(width_) + static_cast<size_t>(ix); }
-  void add_disk(int ix, int iy, const std::vector<Eigen::Vector2i>& offsets, std::vector<uint16_t>& counts);
+  // Counts (delta +1) or uncounts (-1) an occupied cell in every cell whose
+  // centre lies within each radius of its centre.
+  void count_disks(int ix, int iy, int delta);
 
   Eigen::Vector2d origin_m_;  // the corner of cell (0, 0)
   double cell_m_;
@@ -66,10 +75,12 @@ class ObstacleMap {
   std::vector<uint16_t> hard_count_;  // occupied cells within hard_radius_m
   std::vector<uint16_t> close_count_;  // occupied cells within close_radius_m
   std::vector<uint16_t> soft_count_;  // occupied cells within soft_radius_m
-  std::vector<Eigen::Vector2i> hard_offsets_;
-  std::vector<Eigen::Vector2i> close_offsets_;
-  std::vector<Eigen::Vector2i> soft_offsets_;
+  double hard_radius_m_;
+  double close_radius_m_;
+  double soft_radius_m_;
   int64_t occupied_total_{0};
+  std::vector<size_t> guessed_;          // cells occupied by a guess only
+  std::vector<uint8_t> guess_flag_;      // per cell: 1 while occupied by a guess only
   std::vector<Eigen::Vector2d> last_hit_;  // per ray: its static hit of the last tick (NaN: none)
 };
 

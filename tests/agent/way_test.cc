@@ -161,6 +161,64 @@ TEST(AgentWayTest, HeldUpWithNothingInSightItMarksWhatIsAheadBlocked) {
   EXPECT_TRUE(dut.map()->occupied(ahead.x(), ahead.y()));
 }
 
+TEST(AgentWayTest, HeldUpWhileTheRaysKeepFilingNewHitsItStillStalls) {
+  // Wedged in place, the rays keep finding new cells of what is round the
+  // robot, so the map changes and the way is planned anew every plan_replan_s.
+  // A new way must not restart the stall clock, or the robot never stalls.
+  ControllerParams params;
+  FleetController dut{params};
+  Observation o = clear_observation();
+  o.goal_x_m = 30.0;
+  const int ticks = static_cast<int>(std::ceil(2.5 * params.plan_stuck_s / params.control_dt_s));
+  const int ticks_per_cell = static_cast<int>(std::ceil(params.plan_replan_s / params.control_dt_s));
+  for (int i = 0; i < ticks; ++i) {
+    // A new cell every plan_replan_s, on the side rays, off the way: it blocks
+    // nothing, but the map changes and the way is planned anew.
+    const int k = (i / ticks_per_cell) % 30;
+    const double range_m = 2.5 + params.plan_cell_m * (k % 15);
+    hit(o, k < 15 ? kLeft : kRight, std::min(range_m, o.rays[kLeft].max_range_m), HitKind::kStatic);
+    dut.step(o);
+  }
+  ASSERT_NE(dut.map(), nullptr);
+  EXPECT_GT(dut.map()->guessed_cells(), 0) << "no stall in " << ticks << " ticks without progress";
+  const Eigen::Vector2i ahead = dut.map()->cell_of({params.robot_half_extent_m + 0.5 * params.plan_cell_m, 0.0});
+  EXPECT_TRUE(dut.map()->occupied(ahead.x(), ahead.y()));
+}
+
+TEST(AgentObstacleMapTest, GuessedCellsAreFreedAgainButWhatARaySawStays) {
+  ObstacleMap map({0.0, 0.0}, {10.0, 0.0}, spec());
+  EXPECT_TRUE(map.mark_guessed({5.0, 0.0}));
+  EXPECT_TRUE(map.mark_guessed({5.0, 2.0}));
+  EXPECT_FALSE(map.mark_occupied({5.0, 2.0})) << "a ray's hit in a guessed cell: not new, but seen now";
+  EXPECT_EQ(map.guessed_cells(), 2);
+  const Eigen::Vector2i guessed = map.cell_of({5.0, 0.0});
+  const Eigen::Vector2i seen = map.cell_of({5.0, 2.0});
+  const Eigen::Vector2i beside = map.cell_of({5.0, -0.5});  // within the hard radius of the guess only
+  EXPECT_TRUE(map.blocked(beside.x(), beside.y()));
+  EXPECT_EQ(map.clear_guesses(), 1);
+  EXPECT_EQ(map.guessed_cells(), 0);
+  EXPECT_FALSE(map.occupied(guessed.x(), guessed.y()));
+  EXPECT_FALSE(map.blocked(beside.x(), beside.y())) << "its zones are freed with it";
+  EXPECT_FALSE(map.near_obstacle(beside.x(), beside.y() - 8)) << "nothing else counts there";
+  EXPECT_TRUE(map.occupied(seen.x(), seen.y()));
+  EXPECT_EQ(map.occupied_cells(), 1);
+}
+
+TEST(AgentGridPathTest, AWayClosedOnlyByGuessesIsFoundAgain) {
+  // A corridor whose only gap a stall guessed blocked: the controller's
+  // replan forgets the guesses when they leave no way (FleetController::replan).
+  ObstacleMap map({0.0, 0.0}, {10.0, 0.0}, spec());
+  wall(map, 5.0, -10.0, -1.6);
+  wall(map, 5.0, 1.6, 10.0);
+  for (double y = -1.5; y <= 1.5; y += 0.25) map.mark_guessed({5.0, y});
+  PathQuery query;
+  query.start_m = {0.0, 0.0};
+  query.goal_m = {10.0, 0.0};
+  EXPECT_TRUE(plan_path(map, query).empty());
+  map.clear_guesses();
+  EXPECT_FALSE(plan_path(map, query).empty()) << "through the gap again";
+}
+
 TEST(AgentWayTest, HeldUpByARobotItMarksNothing) {
   ControllerParams params;
   FleetController dut{params};
