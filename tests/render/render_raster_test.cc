@@ -177,6 +177,8 @@ PathScene two_robot_scene() {
       robot.status = tick == 100 ? RobotStatus::kReached : RobotStatus::kRunning;
       frame.robots.push_back(robot);
     }
+    frame.at_fault_robots.clear();
+    if (tick == 60) frame.at_fault_robots.push_back(1);  // robot 1 causes a contact at x = 1.6
     recorder.add(frame);
   }
   return recorder.scene();
@@ -190,6 +192,20 @@ TEST(RenderPathPictureTest, RecorderKeepsStartsGoalsAndBoxes) {
   EXPECT_NEAR(scene.robots[0].points_m.front().x(), -8.0f, 1e-5f);
   EXPECT_NEAR(scene.robots[0].points_m.back().x(), 8.0f, 1e-4f);
   EXPECT_EQ(scene.robots[1].final_status, RobotStatus::kReached);
+}
+
+TEST(RenderPathPictureTest, AnAtFaultContactIsCrossedWhereTheRobotWas) {
+  const PathScene scene = two_robot_scene();
+  EXPECT_TRUE(scene.robots[0].at_fault_contacts_m.empty());
+  ASSERT_EQ(scene.robots[1].at_fault_contacts_m.size(), 1u);
+  EXPECT_NEAR(scene.robots[1].at_fault_contacts_m[0].x(), 1.6f, 1e-4f);
+  EXPECT_NEAR(scene.robots[1].at_fault_contacts_m[0].y(), 3.0f, 1e-4f);
+  const Image image = draw_paths(scene, 800, 500);
+  const PixelMap map = fit_scene(scene, 800, 500);
+  const Eigen::Vector2f at = map.to_pixel({1.6f, 3.0f});
+  EXPECT_TRUE(has_color(image, static_cast<int>(at.x()), static_cast<int>(at.y()), kContactColor));
+  const Eigen::Vector2f clean = map.to_pixel({1.6f, -3.0f});  // robot 0 passed there without one
+  EXPECT_FALSE(has_color(image, static_cast<int>(clean.x()), static_cast<int>(clean.y()), kContactColor));
 }
 
 TEST(RenderPathPictureTest, PathsAreDrawnInTheRobotsColourOverTheBoxes) {

@@ -53,6 +53,8 @@ struct Frame {
   std::vector<Robot> robots;  // ordered by id
   // fleet-render --diff: the other run's robot bodies at the same tick, drawn as ghosts.
   std::vector<Body> ghosts;
+  // Robots whose at-fault contact episode began since the frame before (FLEET_EVENTS).
+  std::vector<int> at_fault_robots;
 };
 
 }  // namespace fleet::render

@@ -24,6 +24,7 @@ Rgb body_color(int robot_id, int8_t behavior);
 inline constexpr Rgb kAvoidRed{0.90f, 0.10f, 0.08f};
 inline constexpr Rgb kStaticBoxColor{0.62f, 0.58f, 0.52f};
 inline constexpr Rgb kMovingObstacleColor{0.95f, 0.60f, 0.05f};
+inline constexpr Rgb kContactColor{0.90f, 0.05f, 0.05f};  // an at-fault contact on the path picture
 inline constexpr Rgb kPedestrianColor{0.70f, 0.25f, 0.75f};  // violet: apart from obstacles and robot ids
 inline constexpr Rgb kGroundColor{0.86f, 0.87f, 0.84f};
 inline constexpr Rgb kGridColor{0.70f, 0.72f, 0.70f};

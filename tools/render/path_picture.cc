@@ -55,6 +55,10 @@ void PathRecorder::add(const Frame& frame) {
     it->goal_m = robot.goal_m;
     it->final_status = robot.status;
     if (robot.has_body) append_spaced(it->points_m, robot.body.center_m.head<2>(), min_spacing_m_);
+    if (robot.has_body && std::find(frame.at_fault_robots.begin(), frame.at_fault_robots.end(), robot.id) !=
+                              frame.at_fault_robots.end()) {
+      it->at_fault_contacts_m.push_back(robot.body.center_m.head<2>());
+    }
   }
 }
 
@@ -145,6 +149,17 @@ Image draw_paths(const PathScene& scene, int width, int height) {
     draw_circle(image, g, mark_px, 2.5f, color);
     fill_circle(image, g, 0.5f * mark_px, color,
                 path.final_status == RobotStatus::kReached ? 1.0f : 0.35f);
+  }
+  // At-fault contacts last, over every path: a black-edged red cross at the robot's centre.
+  for (const RobotPath& path : scene.robots) {
+    for (const Eigen::Vector2f& contact : path.at_fault_contacts_m) {
+      const Eigen::Vector2f c = map.to_pixel(contact);
+      const float r = 0.8f * mark_px;
+      for (const auto& [width_px, rgb] : {std::pair{5.0f, Rgb{0.0f, 0.0f, 0.0f}}, {2.5f, kContactColor}}) {
+        draw_line(image, c + Eigen::Vector2f(-r, -r), c + Eigen::Vector2f(r, r), width_px, rgb);
+        draw_line(image, c + Eigen::Vector2f(-r, r), c + Eigen::Vector2f(r, -r), width_px, rgb);
+      }
+    }
   }
 
   char title[160];

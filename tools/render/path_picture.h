@@ -1,5 +1,6 @@
 // The top-view picture of every robot's path over the scenario (the thesis'
-// Figure 4.15): boxes, each robot's start and goal, its path in its colour.
+// Figure 4.15): boxes, each robot's start and goal, its path in its colour,
+// a cross where it caused a contact.
 // A software rasteriser: no GL.
 #pragma once
 
@@ -18,6 +19,7 @@ struct RobotPath {
   std::vector<Eigen::Vector2f> points_m;  // in time order; the first is the start
   Eigen::Vector2f goal_m{Eigen::Vector2f::Zero()};
   RobotStatus final_status{RobotStatus::kRunning};
+  std::vector<Eigen::Vector2f> at_fault_contacts_m;  // where it was when it caused a contact
 };
 
 struct PathScene {

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fleet/fleet_event_t.hpp>
 #include <fleet/world_state_t.hpp>
 
 #include "tools/log/log_reader.h"
@@ -31,6 +32,12 @@ namespace {
 
 constexpr const char* kWorldChannel = "FLEET_WORLD";
 constexpr const char* kSceneChannel = "FLEET_SCENE";  // the statics, before the frames that need them
+constexpr const char* kEventsChannel = "FLEET_EVENTS";  // contacts, for the path picture's crosses
+
+// The world says who caused a contact only in the event's text (run_coordinator.cc).
+bool at_fault_contact(const fleet::fleet_event_t& event) {
+  return event.kind == fleet::fleet_event_t::COLLISION && event.text.find("at fault") != std::string::npos;
+}
 
 // Feeds each decodable FLEET_WORLD frame of the log to `visit(index, frame)`.
 struct WorldPass {
@@ -47,10 +54,20 @@ WorldPass for_each_world_frame(const std::string& path, Visit&& visit) {
   log::LogEvent event;
   fleet::world_state_t message;
   fleet::scene_t scene;
+  fleet::fleet_event_t fleet_event;
   std::vector<Body> statics;
+  std::vector<int> at_fault_robots;  // since the last frame
   Frame frame;
   int64_t index = 0;
   while (reader.next(event)) {
+    if (event.channel == kEventsChannel) {
+      const int size = static_cast<int>(event.data.size());
+      if (fleet_event.decode(event.data.data(), 0, size) == size && at_fault_contact(fleet_event)) {
+        at_fault_robots.push_back(fleet_event.robot_id);
+      }
+      ++pass.other_events;
+      continue;
+    }
     if (event.channel == kSceneChannel) {
       const int size = static_cast<int>(event.data.size());
       if (scene.decode(event.data.data(), 0, size) == size) {
@@ -79,6 +96,8 @@ WorldPass for_each_world_frame(const std::string& path, Visit&& visit) {
       ++pass.undecodable;
       continue;
     }
+    frame.at_fault_robots.swap(at_fault_robots);
+    at_fault_robots.clear();
     visit(index++, frame);
   }
   pass.report = reader.report();
