@@ -88,13 +88,14 @@ class LauncherTestCase(unittest.TestCase):
 
     def fleet(self, *args, timeout=60, **fake):
         """Runs tools/fleet to the end; returns the CompletedProcess (text)."""
+        # In the test's own directory: a relative output (render --out v.mp4) lands there.
         return subprocess.run([sys.executable, str(FLEET), *args], env=self.env(**fake),
-                              stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                              cwd=self.tmp, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True, timeout=timeout, check=False)
 
     def start_fleet(self, *args, **fake):
         launcher = subprocess.Popen([sys.executable, str(FLEET), *args], env=self.env(**fake),
-                                    stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                    cwd=self.tmp, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                                     stderr=subprocess.PIPE, text=True)
         self.launchers.append(launcher)
         return launcher

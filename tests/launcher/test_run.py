@@ -67,7 +67,8 @@ class RunCompletes(LauncherTestCase):
         result = self.fleet(*self.run_args("--lcm-url", url, "--run-id", "00112233aabb"))
         self.assertEqual(result.returncode, 0, result.stderr)
         agent = self.recorded("agent-1")
-        self.assertEqual(agent[agent.index("--lcm-url") + 1], url)
+        # The user's group and port, with the receive buffer the recorder needs added.
+        self.assertEqual(agent[agent.index("--lcm-url") + 1], url + "&recv_buf_size=8388608")
         self.assertEqual(agent[agent.index("--run-id") + 1], "00112233aabb")
 
     def test_video_renders_after_the_run(self):

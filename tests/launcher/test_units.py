@@ -99,6 +99,15 @@ class LcmUrls(unittest.TestCase):
         self.assertEqual(lcm_util.udpm_endpoint("udpm://"), ("239.255.76.67", 7667, 0))
         self.assertIsNone(lcm_util.udpm_endpoint("tcpq://localhost:7700"))
 
+    def test_a_users_url_gets_the_receive_buffer_the_recorder_needs(self):
+        self.assertEqual(lcm_util.with_receive_buffer("udpm://239.255.76.67:7700?ttl=1"),
+                         "udpm://239.255.76.67:7700?ttl=1&recv_buf_size=8388608")
+        self.assertEqual(lcm_util.with_receive_buffer("udpm://239.255.76.67:7700"),
+                         "udpm://239.255.76.67:7700?recv_buf_size=8388608")
+        kept = "udpm://239.255.76.67:7700?ttl=0&recv_buf_size=1048576"
+        self.assertEqual(lcm_util.with_receive_buffer(kept), kept, "a size the user chose stays")
+        self.assertEqual(lcm_util.with_receive_buffer("tcpq://localhost:7700"), "tcpq://localhost:7700")
+
     def test_bad_urls_are_refused_with_a_reason(self):
         for url, reason in (("239.255.76.67:7667", "bad LCM URL"), ("memq://", "in-process"),
                             ("udpm://239.255.76.67:70000", "port must be"),

@@ -13,12 +13,27 @@ LCM_GROUP = "239.255.76.67"
 PORT_RANGE = (10000, 28000)
 
 
+# The kernel receive buffer every Fleet process asks for: the default (about 200 KB) overflows in
+# a lockstep burst and the recorder loses frames (docs/reliability.md).
+RECV_BUF_SIZE = 8388608
+
+
 def fresh_lcm_url(rng=None):
     """A host-local udpm URL on a port of its own, so parallel runs never hear each other."""
     if rng is None:
         rng = random.Random(os.getpid() * 1_000_003 ^ time.time_ns())
     port = rng.randrange(*PORT_RANGE)
-    return f"udpm://{LCM_GROUP}:{port}?ttl=0&recv_buf_size=8388608"
+    return f"udpm://{LCM_GROUP}:{port}?ttl=0&recv_buf_size={RECV_BUF_SIZE}"
+
+
+def with_receive_buffer(url):
+    """A udpm URL with recv_buf_size set as the launcher's own URLs have it (a socket option of
+    each receiver: the processes still share the group and port); other URLs unchanged."""
+    parsed = urllib.parse.urlsplit(url)
+    if parsed.scheme != "udpm" or "recv_buf_size" in urllib.parse.parse_qs(parsed.query):
+        return url
+    query = f"{parsed.query}&recv_buf_size={RECV_BUF_SIZE}" if parsed.query else f"recv_buf_size={RECV_BUF_SIZE}"
+    return urllib.parse.urlunsplit(parsed._replace(query=query))
 
 
 def new_run_id():

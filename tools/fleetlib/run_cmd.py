@@ -654,7 +654,8 @@ def run_command(paths, args):
     logs_dir = out_dir / "logs"
 
     run = Run(paths, args)
-    run.url = args.lcm_url or lcm_util.fresh_lcm_url()
+    # A URL of the user's without recv_buf_size gets the launcher's: else the recorder drops frames.
+    run.url = lcm_util.with_receive_buffer(args.lcm_url) if args.lcm_url else lcm_util.fresh_lcm_url()
     run.run_id = args.run_id or lcm_util.new_run_id()
     run.lanes = lanes
     max_time_s = args.max_time or _float_or_none(info.get("max_time_s")) or DEFAULT_MAX_TIME_S
