@@ -274,7 +274,8 @@ class SweepsWithFakes(LauncherTestCase):
         self.assertEqual(len(re.findall(r"\d/4 runs, 0 failed", result.stdout)), 4)
         urls = lcm_urls(out)
         self.assertEqual(len(urls), 4)
-        self.assertEqual(len(set(urls.values())), 4, urls)  # an LCM port per run
+        # An LCM port per run at once (--jobs 2): a later run reuses a finished run's port.
+        self.assertEqual(len(set(urls.values())), 2, urls)
 
     def test_runs_get_the_moving_count_speed_and_seed(self):
         out = self.tmp / "stress"

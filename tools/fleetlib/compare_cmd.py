@@ -10,22 +10,19 @@ import argparse
 import importlib.util
 import os
 import random
-import signal
 import sys
 import time
 from pathlib import Path
 
 from . import compare, lcm_util, stress
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
-from .procs import Supervisor, signal_name
+from .procs import signal_name
 from .run_cmd import check_scenario, default_out_dir
-from .stress_cmd import Progress
+from .run_queue import RunQueue
 from .summary import load_summary
 
-LAUNCHER_STOP_GRACE_S = 30.0
 DEFAULT_CONTROLLERS = "thesis,fleet"
 DEFAULT_FAIL_DROP_PCT = 5.0
-_POLL_S = 0.1
 _REEXEC_ENV = "FLEET_COMPARE_REEXEC"
 
 DESCRIPTION = """Runs every scene x controller x seed of a benchmark suite through the real
@@ -186,38 +183,25 @@ def check_plan(sim_exe, files, plan):
     return max(checked.values(), default=1)
 
 
-class Benchmark:
-    """The runs of one compare: a queue, the launchers running (each on a port slot), rows."""
+class Benchmark(RunQueue):
+    """The runs of one compare: one `tools/fleet run` per scene, controller and seed."""
+
+    command = "compare"
 
     def __init__(self, paths, args, out_dir, files, base_port, port_stride):
-        self.paths = paths
-        self.args = args
-        self.out_dir = out_dir
+        super().__init__(paths, args, out_dir, base_port, port_stride)
         self.files = files
-        self.base_port = base_port
-        self.port_stride = port_stride
-        self.sup = Supervisor()
-        self.stop_signal = None
-        self.abort = False
-        self.rows = {}  # plan index -> row
-        self.progress = None
 
-    def _on_signal(self, signum, _frame):
-        if self.stop_signal is None:
-            self.stop_signal = signum
-        else:
-            self.abort = True
+    def run_dir(self, spec):
+        return self.out_dir / "runs" / compare.run_name(spec)
 
-    def lcm_url(self, slot):
-        # A run owns its port and the lanes above it while it runs; a later run reuses the slot.
-        return (f"udpm://{lcm_util.LCM_GROUP}:{self.base_port + slot * self.port_stride}"
-                "?ttl=0&recv_buf_size=8388608")
+    def run_name(self, spec):
+        return compare.run_name(spec)
 
-    def launcher_argv(self, spec, slot, run_dir):
+    def launcher_args(self, spec, run_dir):
         entry = spec.entry
-        argv = [sys.executable, str(self.paths.root / "tools" / "fleet"), "run",
-                str(self.files[(entry.family, entry.label)]), "--controller", spec.controller,
-                "--seed", str(spec.seed), "--out", str(run_dir), "--lcm-url", self.lcm_url(slot)]
+        argv = [str(self.files[(entry.family, entry.label)]), "--controller", spec.controller,
+                "--seed", str(spec.seed), "--out", str(run_dir)]
         if entry.agents is not None:
             argv += ["--agents", str(entry.agents)]
         argv += scene_overrides(entry)
@@ -227,54 +211,12 @@ class Benchmark:
             argv += ["--inproc"]
         return argv
 
-    def failed(self):
-        return sum(1 for r in self.rows.values() if r["exit_code"] != 0)
-
-    def finish(self, child, index, spec, run_dir, running):
+    def row(self, spec, child, run_dir):
         try:
             summary = load_summary(run_dir / "summary.json")
         except ValueError:
             summary = None
-        row = compare.result_row(spec, child.returncode, summary, str(run_dir))
-        self.rows[index] = row
-        if child.returncode != 0 and self.stop_signal is None:
-            self.progress.message(f"compare: {compare.run_name(spec)} failed "
-                                  f"({child.describe()}), see {run_dir / 'launcher.log'}")
-        self.progress.finished(row, len(self.rows), self.failed(), running,
-                               name=compare.run_name(spec))
-
-    def run(self, plan):
-        for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
-            signal.signal(signum, self._on_signal)
-        self.progress = Progress(len(plan), command="compare")
-        queue = list(enumerate(plan))
-        running = {}  # child -> (index, spec, run_dir, slot)
-        free_slots = list(range(self.args.jobs))
-        while (queue or running) and self.stop_signal is None:
-            while queue and free_slots:
-                index, spec = queue.pop(0)
-                slot = free_slots.pop(0)
-                run_dir = self.out_dir / "runs" / compare.run_name(spec)
-                run_dir.mkdir(parents=True, exist_ok=True)
-                child = self.sup.start(compare.run_name(spec),
-                                       self.launcher_argv(spec, slot, run_dir),
-                                       run_dir / "launcher.log")
-                running[child] = (index, spec, run_dir, slot)
-            for child in [c for c in running if not c.running()]:
-                index, spec, run_dir, slot = running.pop(child)
-                free_slots.append(slot)
-                self.finish(child, index, spec, run_dir, len(running))
-            self.progress.tick(len(self.rows), self.failed(), len(running))
-            time.sleep(_POLL_S)
-        self.progress.finish()
-        if running:
-            print(f"compare: {signal_name(self.stop_signal)} received: stopping "
-                  f"{len(running)} run(s)", flush=True)
-            self.sup.teardown([list(running)], LAUNCHER_STOP_GRACE_S, lambda: self.abort)
-            for child, (index, spec, run_dir, _) in running.items():
-                self.finish(child, index, spec, run_dir, 0)
-            self.progress.finish()
-        return [self.rows[i] for i in sorted(self.rows)]
+        return compare.result_row(spec, child.returncode, summary, str(run_dir))
 
 
 def command_line(args, suite_file):

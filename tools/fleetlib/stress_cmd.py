@@ -6,21 +6,18 @@ draws stress.png."""
 import argparse
 import os
 import random
-import signal
 import sys
 import time
 from pathlib import Path
 
 from . import lcm_util, pyenv, stress
-from .display import StatusLine
 from .errors import EXIT_FAILED, EXIT_OK, EXIT_USAGE, FleetError
-from .procs import Supervisor, signal_name
+from .procs import signal_name
 from .run_cmd import check_scenario, default_out_dir
+from .run_queue import Progress, RunQueue  # noqa: F401 (Progress: stress's own progress line)
 from .summary import load_summary
 
-LAUNCHER_STOP_GRACE_S = 30.0  # a launcher's own teardown takes up to ~20 s
 DEFAULT_SCENARIO = "crowd"
-_POLL_S = 0.1
 
 DESCRIPTION = """Sweeps robots x moving obstacles (x obstacle speeds) x seeds over one scenario
 (default crowd). Every combination is one `tools/fleet run SCENARIO --agents A --moving M
@@ -134,81 +131,27 @@ def check_plan(sim_exe, scenario_file, plan):
             raise FleetError(f"{stress.run_name(spec)}: {error}", error.code) from None
 
 
-class Progress:
-    """A progress bar on one \\r line on a terminal, else one line per finished run; `command`
-    prefixes every line (stress, compare)."""
+class Sweep(RunQueue):
+    """The runs of one sweep: one `tools/fleet run` per agent count, moving count, speed, kind
+    and seed."""
 
-    def __init__(self, total, stream=None, clock=time.monotonic, command="stress"):
-        self.total = total
-        self.command = command
-        self.clock = clock
-        self.start = clock()
-        self.line = StatusLine(stream)
-        self.tty = self.line.tty
-
-    def text(self, done, failed, running):
-        return f"{self.command}: " + stress.progress_text(done, self.total, failed, running,
-                                                          self.clock() - self.start)
-
-    def tick(self, done, failed, running):
-        if self.tty:
-            self.line.update(self.text(done, failed, running))
-
-    def finished(self, row, done, failed, running, name=None):
-        """name: the run's name in the line (default: its directory's)."""
-        if self.tty:
-            return
-        name = name or Path(row["run_dir"]).name
-        self.line.message(f"{self.command}: {name} {row['outcome']} "
-                          f"(exit {row['exit_code']}); " +
-                          stress.progress_text(done, self.total, failed, running,
-                                               self.clock() - self.start, width=0))
-
-    def message(self, text):
-        self.line.message(text)
-
-    def finish(self):
-        self.line.finish()
-
-
-class Sweep:
-    """The runs of one sweep: a queue, the launchers running, the rows collected."""
+    command = "stress"
 
     def __init__(self, paths, args, out_dir, scenario_file, base_port):
-        self.paths = paths
-        self.args = args
-        self.out_dir = out_dir
+        super().__init__(paths, args, out_dir, base_port, max(args.agents) + 2)
         self.scenario_file = scenario_file
-        self.base_port = base_port
-        self.port_stride = max(args.agents) + 2
-        self.sup = Supervisor()
-        self.stop_signal = None
-        self.abort = False
-        self.rows = []
-        self.progress = None
 
-    def _on_signal(self, signum, _frame):
-        if self.stop_signal is None:
-            self.stop_signal = signum
-        else:
-            self.abort = True
+    def run_dir(self, spec):
+        return self.out_dir / "runs" / stress.run_name(spec)
 
-    def lcm_url(self, index):
-        # Each run owns its port and the lanes above it (one per robot above 4 robots).
-        return (f"udpm://{lcm_util.LCM_GROUP}:{self.base_port + index * self.port_stride}"
-                "?ttl=0&recv_buf_size=8388608")
-
-    def launcher_argv(self, spec, index, run_dir):
+    def launcher_args(self, spec, run_dir):
         args = self.args
-        argv = [sys.executable, str(self.paths.root / "tools" / "fleet"), "run",
-                str(self.scenario_file), "--agents", str(spec.agents),
-                "--moving", str(spec.moving)]
+        argv = [str(self.scenario_file), "--agents", str(spec.agents), "--moving", str(spec.moving)]
         if spec.speed_mps is not None:
             argv += ["--obstacle-speed", f"{spec.speed_mps:g}"]
         if spec.moving_kind is not None:
             argv += ["--moving-kind", spec.moving_kind]
-        argv += ["--seed", str(spec.seed), "--out", str(run_dir), "--lcm-url",
-                 self.lcm_url(index)]
+        argv += ["--seed", str(spec.seed), "--out", str(run_dir)]
         if args.max_time is not None:
             argv += ["--max-time", f"{args.max_time:g}"]
         if args.mode:
@@ -221,49 +164,13 @@ class Sweep:
             argv += ["--inproc"]
         return argv
 
-    def failed(self):
-        return sum(1 for r in self.rows if r["exit_code"] != 0)
-
-    def finish(self, child, spec, run_dir, running):
+    def row(self, spec, child, run_dir):
         try:
             summary = load_summary(run_dir / "summary.json")
         except ValueError:
             summary = None
-        row = stress.result_row(spec, child.returncode, summary, str(run_dir),
-                                self.scenario_file.stem)
-        self.rows.append(row)
-        if child.returncode != 0 and self.stop_signal is None:
-            self.progress.message(f"stress: {run_dir.name} failed ({child.describe()}), see "
-                                  f"{run_dir / 'launcher.log'}")
-        self.progress.finished(row, len(self.rows), self.failed(), running)
-
-    def run(self, plan):
-        for signum in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
-            signal.signal(signum, self._on_signal)
-        self.progress = Progress(len(plan))
-        queue = list(enumerate(plan))
-        running = {}
-        while (queue or running) and self.stop_signal is None:
-            while queue and len(running) < self.args.jobs:
-                index, spec = queue.pop(0)
-                run_dir = self.out_dir / "runs" / stress.run_name(spec)
-                run_dir.mkdir(parents=True, exist_ok=True)
-                child = self.sup.start(run_dir.name, self.launcher_argv(spec, index, run_dir),
-                                       run_dir / "launcher.log")
-                running[child] = (spec, run_dir)
-            for child in [c for c in running if not c.running()]:
-                spec, run_dir = running.pop(child)
-                self.finish(child, spec, run_dir, len(running))
-            self.progress.tick(len(self.rows), self.failed(), len(running))
-            time.sleep(_POLL_S)
-        self.progress.finish()
-        if running:
-            print(f"stress: {signal_name(self.stop_signal)} received: stopping "
-                  f"{len(running)} run(s)", flush=True)
-            self.sup.teardown([list(running)], LAUNCHER_STOP_GRACE_S, lambda: self.abort)
-            for child, (spec, run_dir) in running.items():
-                self.finish(child, spec, run_dir, 0)
-            self.progress.finish()
+        return stress.result_row(spec, child.returncode, summary, str(run_dir),
+                                 self.scenario_file.stem)
 
 
 def write_outputs(out_dir, rows, title):
@@ -296,16 +203,16 @@ def stress_command(paths, argv):
           f"{min(args.jobs, len(plan))} at once, out {out_dir}", flush=True)
 
     low, high = lcm_util.PORT_RANGE
-    span = len(plan) * (max(args.agents) + 2)
+    span = min(args.jobs, len(plan)) * (max(args.agents) + 2)  # a port slot per run at once
     base_port = random.Random(os.getpid() ^ time.time_ns()).randrange(low, max(low + 1, high - span))
     sweep = Sweep(paths, args, out_dir, scenario_file, base_port)
-    sweep.run(plan)
+    rows = sweep.run(plan)
     title = f"stress: {scenario_file.stem}, {args.seeds} seed{'s' if args.seeds > 1 else ''}"
-    for line in write_outputs(out_dir, sweep.rows, title):
+    for line in write_outputs(out_dir, rows, title):
         print(line)
     print(f"stress: results {out_dir / 'results.csv'}  plot {out_dir / 'stress.png'}")
     if sweep.stop_signal is not None:
-        print(f"stress: interrupted by {signal_name(sweep.stop_signal)}: {len(sweep.rows)} of "
+        print(f"stress: interrupted by {signal_name(sweep.stop_signal)}: {len(rows)} of "
               f"{len(plan)} runs recorded", file=sys.stderr)
         return 128 + sweep.stop_signal
     failed = sweep.failed()
