@@ -9,7 +9,7 @@
 #include <ode/ode.h>
 
 #include "agent/controller/controller.h"
-#include "sim/world/protocol_kinds.h"
+#include "inproc/direct_observation.h"
 #include "sim/runner/closed_loop.h"
 #include "sim/world/world.h"
 
@@ -32,29 +32,6 @@ double process_cpu_s() {
 
 }  // namespace
 
-namespace {
-
-// What a controller sees of robot i this tick.
-void observe(const Scenario& scenario, const RobotPose& pose, const std::vector<RayHit>& hits, int i,
-             agent::Observation& obs) {
-  const double c = std::cos(pose.yaw_rad);
-  const double s = std::sin(pose.yaw_rad);
-  obs.x_m = pose.position_m.x();
-  obs.y_m = pose.position_m.y();
-  obs.yaw_rad = pose.yaw_rad;
-  obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
-  obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
-  obs.yaw_rate_radps = pose.yaw_rate_radps;
-  obs.goal_x_m = scenario.robots[static_cast<size_t>(i)].goal_m.x();
-  obs.goal_y_m = scenario.robots[static_cast<size_t>(i)].goal_m.y();
-  obs.rays.resize(hits.size());
-  for (size_t k = 0; k < hits.size(); ++k) {
-    obs.rays[k] = {scenario.sensors.rays[k].angle_rad, scenario.sensors.rays[k].max_range_m, hits[k].range_m,
-                   hits[k].hit ? protocol_hit_kind(hits[k].what.kind) : agent::HitKind::kNone};
-  }
-}
-
-}  // namespace
 
 BenchResult bench_world_alone(const Scenario& scenario, const std::string& controller, int64_t ticks,
                               int threads) {
@@ -75,7 +52,7 @@ BenchResult bench_world_alone(const Scenario& scenario, const std::string& contr
     loop.sense_all(everyone, t);
     world.pool().for_each(n, [&](int i, int) {
       agent::Observation& obs = observations[static_cast<size_t>(i)];
-      observe(scenario, world.robot_pose(i), loop.rays(i), i, obs);
+      inproc::observe_directly(loop, scenario, i, obs);
       commands[static_cast<size_t>(i)] = controllers[static_cast<size_t>(i)]->step(obs);
     });
     for (int i = 0; i < n; ++i) {

@@ -1,7 +1,7 @@
 # Controller tests: synthetic sensor readings, and the real world's closed loop.
 add_library(agent_test_support STATIC world_harness.cc)
 target_include_directories(agent_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(agent_test_support PUBLIC fleet_controller fleet_run_core fleet_scenario PkgConfig::EIGEN)
+target_link_libraries(agent_test_support PUBLIC fleet_controller fleet_run_core fleet_scenario PkgConfig::EIGEN PRIVATE fleet_direct_observation)
 fleet_warnings(agent_test_support)
 
 fleet_add_test(agent_params_test SOURCES params_test.cc LIBS fleet_controller)

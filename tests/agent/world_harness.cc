@@ -7,7 +7,7 @@
 #include "sim/runner/command_check.h"
 #include "sim/scenario/default_sensors.h"
 #include "sim/scenario/scenario.h"
-#include "sim/world/protocol_kinds.h"
+#include "inproc/direct_observation.h"
 
 namespace fleet::agent::testing {
 
@@ -87,24 +87,8 @@ Observation WorldHarness::observe(size_t index) {
   if (!loop_) build();
   const int id = static_cast<int>(index);
   loop_->sense(id, tick_);
-  const sim::RobotPose pose = loop_->world().robot_pose(id);
-  const double c = std::cos(pose.yaw_rad);
-  const double s = std::sin(pose.yaw_rad);
   Observation obs;
-  obs.x_m = pose.position_m.x();
-  obs.y_m = pose.position_m.y();
-  obs.yaw_rad = pose.yaw_rad;
-  obs.forward_speed_mps = c * pose.velocity_mps.x() + s * pose.velocity_mps.y();
-  obs.lateral_speed_mps = -s * pose.velocity_mps.x() + c * pose.velocity_mps.y();
-  obs.yaw_rate_radps = pose.yaw_rate_radps;
-  obs.goal_x_m = robots_[index].goal_m.x();
-  obs.goal_y_m = robots_[index].goal_m.y();
-  const auto& hits = loop_->rays(id);
-  const auto& layout = scenario_->sensors.rays;
-  for (size_t k = 0; k < hits.size(); ++k) {
-    obs.rays.push_back({layout[k].angle_rad, layout[k].max_range_m, hits[k].range_m,
-                        hits[k].hit ? sim::protocol_hit_kind(hits[k].what.kind) : HitKind::kNone});
-  }
+  inproc::observe_directly(*loop_, *scenario_, id, obs);
   return obs;
 }
 
