@@ -27,7 +27,7 @@ void InprocBus::publish_sensors(const fleet::robot_sensors_t& msg) {
   if (msg.robot_id < 0 || msg.robot_id >= static_cast<int>(robots_.size())) return;
   agent::RobotAgent& robot = robots_[static_cast<size_t>(msg.robot_id)];
   try {
-    if (const fleet::robot_command_t* command = robot.answer(msg)) commands_.push_back(*command);
+    if (const fleet::robot_command_t* command = robot.answer(msg)) mail_.post(*command);
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument("robot " + std::to_string(msg.robot_id) + ": " + error.what());
   }
@@ -40,7 +40,7 @@ void InprocBus::publish_control(const fleet::run_control_t& msg) {
     for (size_t id = 0; id < robots_.size(); ++id) {
       if (said_hello_[id]) continue;
       said_hello_[id] = true;
-      hellos_.push_back(in_process_hello(msg, static_cast<int>(id), robots_[id].controller_name(), options_));
+      mail_.post(in_process_hello(msg, static_cast<int>(id), robots_[id].controller_name(), options_));
     }
   } else if (msg.kind == fleet::run_control_t::WELCOME && msg.robot_id >= 0 &&
              msg.robot_id < static_cast<int>(robots_.size())) {
@@ -53,20 +53,11 @@ void InprocBus::publish_control(const fleet::run_control_t& msg) {
 }
 
 void InprocBus::wait(int timeout_ms, sim::RunInbox& inbox) {
-  if (hellos_.empty() && commands_.empty()) {
+  if (mail_.empty()) {
     outside_.wait(timeout_ms, inbox);  // nothing of ours: whatever the outside brings, or the time
     return;
   }
-  while (!hellos_.empty()) {
-    const fleet::hello_t hello = hellos_.front();
-    hellos_.pop_front();
-    inbox.on_hello(hello);  // may WELCOME at once (publish_control above)
-  }
-  while (!commands_.empty()) {
-    const fleet::robot_command_t command = commands_.front();
-    commands_.pop_front();
-    inbox.on_command(command, command.robot_id);
-  }
+  mail_.deliver(inbox);
 }
 
 }  // namespace fleet::inproc

@@ -5,13 +5,13 @@
 // so loggers and viewers see the run as they would with agent processes.
 #pragma once
 
-#include <deque>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "agent/robot_agent.h"
+#include "inproc/local_mail.h"
 #include "sim/runner/run_bus.h"
 
 namespace fleet::inproc {
@@ -45,8 +45,7 @@ class InprocBus : public sim::RunBus {
   InprocAgents options_;
   std::vector<agent::RobotAgent> robots_;
   std::vector<bool> said_hello_;
-  std::deque<fleet::hello_t> hellos_;
-  std::deque<fleet::robot_command_t> commands_;
+  LocalMail mail_;  // what our robots said, for the next wait
 };
 
 }  // namespace fleet::inproc

@@ -33,7 +33,7 @@ void ReplayBus::publish_sensors(const fleet::robot_sensors_t& msg) {
     }
   }
   if (live(id, msg.tick)) {
-    if (own != nullptr) commands_.push_back(*own);
+    if (own != nullptr) mail_.post(*own);
     return;
   }
   const auto key = std::make_pair(id, msg.tick);
@@ -45,7 +45,7 @@ void ReplayBus::publish_sensors(const fleet::robot_sensors_t& msg) {
   }
   fleet::robot_command_t command = recorded->second;
   command.run_id = msg.run_id;  // the recorded run's id (resim reuses it), whatever the log said
-  commands_.push_back(command);
+  mail_.post(command);
 }
 
 void ReplayBus::publish_control(const fleet::run_control_t& msg) {
@@ -55,7 +55,7 @@ void ReplayBus::publish_control(const fleet::run_control_t& msg) {
       if (said_hello_[id]) continue;
       said_hello_[id] = true;
       const auto agent = agents_.find(static_cast<int>(id));
-      hellos_.push_back(in_process_hello(msg, static_cast<int>(id),
+      mail_.post(in_process_hello(msg, static_cast<int>(id),
                                          agent != agents_.end() ? agent->second.controller_name() : "replay",
                                          takeover_.agents));
     }
@@ -72,20 +72,11 @@ void ReplayBus::publish_control(const fleet::run_control_t& msg) {
 }
 
 void ReplayBus::wait(int timeout_ms, sim::RunInbox& inbox) {
-  if (hellos_.empty() && commands_.empty() && silent_.empty()) {
+  if (mail_.empty() && silent_.empty()) {
     outside_.wait(timeout_ms, inbox);
     return;
   }
-  while (!hellos_.empty()) {
-    const fleet::hello_t hello = hellos_.front();
-    hellos_.pop_front();
-    inbox.on_hello(hello);
-  }
-  while (!commands_.empty()) {
-    const fleet::robot_command_t command = commands_.front();
-    commands_.pop_front();
-    inbox.on_command(command, command.robot_id);
-  }
+  mail_.deliver(inbox);
   for (int id : silent_) inbox.on_silent(id);
   silent_.clear();
 }

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <set>
 #include <utility>
@@ -16,6 +15,7 @@
 
 #include "agent/robot_agent.h"
 #include "inproc/inproc_bus.h"
+#include "inproc/local_mail.h"
 #include "sim/runner/run_bus.h"
 
 namespace fleet::inproc {
@@ -57,8 +57,7 @@ class ReplayBus : public sim::RunBus {
   Takeover takeover_;
   std::map<int, agent::RobotAgent> agents_;  // the robots taken over
   std::vector<bool> said_hello_;
-  std::deque<fleet::hello_t> hellos_;
-  std::deque<fleet::robot_command_t> commands_;
+  LocalMail mail_;  // what our robots said, for the next wait
   std::vector<int> silent_;
   int64_t unrecorded_{0};
 };
