@@ -1,4 +1,4 @@
-"""Signed messages on the Python side: protocol/python/fleet_auth.py (the same vectors as
+"""Signed messages on the Python side: the SDK's fleet_agent/auth.py (the same vectors as
 tests/protocol/message_auth_test.cc), `tools/fleet keygen`, and `run --auth-key` handing the key
 to the world and every agent (fakes)."""
 
@@ -10,8 +10,8 @@ import unittest
 import launcher_support
 from launcher_support import LauncherTestCase
 
-sys.path.insert(0, str(launcher_support.ROOT / "protocol" / "python"))
-import fleet_auth  # noqa: E402
+sys.path.insert(0, str(launcher_support.ROOT / "agent" / "python"))
+from fleet_agent import auth as fleet_auth  # noqa: E402 (standard library only: no LCM needed)
 
 SECRET = bytes(range(32))
 KEY_TEXT = "00112233445566778899aabbccddeeff00112233445566778899aabbccddeeff\n"

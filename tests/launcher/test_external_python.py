@@ -41,13 +41,21 @@ class ExternalPythonAgent(unittest.TestCase):
         scene = ROOT / "tests" / "integration" / "scenarios" / "box_in_the_way.yaml"
         self.reaches_the_goal(str(scene), port_salt=13)
 
-    def reaches_the_goal(self, scenario, port_salt):
+    def test_on_a_signed_run_the_example_takes_the_key_the_launcher_prints(self):
+        key = self.tmp / "fleet.key"
+        keygen = subprocess.run([sys.executable, str(FLEET), "keygen", str(key)], env=self.env,
+                                stdin=subprocess.DEVNULL, capture_output=True, text=True, check=False)
+        self.assertEqual(keygen.returncode, 0, keygen.stderr)
+        summary = self.reaches_the_goal("empty", port_salt=17, extra=["--auth-key", str(key)])
+        self.assertEqual(summary["rejected_messages"]["bad_signature"], 0, "every command signed")
+
+    def reaches_the_goal(self, scenario, port_salt, extra=()):
         self.assertTrue(PYTHON.exists(), f"{PYTHON} is missing: tools/fleet setup creates it")
         url = f"udpm://239.255.76.67:{10000 + (os.getpid() + port_salt) % 18000}?ttl=0"
         launcher = subprocess.Popen(
             [sys.executable, str(FLEET), "run", scenario, "--external", "0", "--out", str(self.out),
-             "--lcm-url", url], env=self.env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE, text=True)
+             "--lcm-url", url, *extra], env=self.env, stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         agent = None
         try:
             printed = []
@@ -79,6 +87,7 @@ class ExternalPythonAgent(unittest.TestCase):
         self.assertEqual(summary["robots"][0]["collisions_at_fault"]["static"], 0,
                          "it drove into nothing")
         self.assertEqual(processes_mentioning(url), [], f"a process on {url} outlived the run")
+        return summary
 
 
 if __name__ == "__main__":

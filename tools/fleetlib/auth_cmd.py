@@ -1,5 +1,5 @@
 """`tools/fleet keygen FILE` and the launcher's side of `run --auth-key FILE`: the key file rules
-are protocol/python/fleet_auth.py's (the same as fleet-sim's and fleet-agent's)."""
+are the Python SDK's (agent/python/fleet_agent/auth.py, the same as fleet-sim's and fleet-agent's)."""
 
 import importlib.util
 import os
@@ -18,8 +18,9 @@ how to copy it."""
 
 
 def fleet_auth():
-    """protocol/python/fleet_auth.py, loaded from this tree (it is no installed package)."""
-    path = PROJECT_ROOT / "protocol" / "python" / "fleet_auth.py"
+    """The SDK's auth module, loaded from this tree by its path: the launcher runs before (and
+    without) the SDK's installation, and the module needs only the standard library."""
+    path = PROJECT_ROOT / "agent" / "python" / "fleet_agent" / "auth.py"
     spec = importlib.util.spec_from_file_location("fleet_auth", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

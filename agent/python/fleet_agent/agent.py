@@ -8,6 +8,10 @@ agent/agent_process.cc):
                    same answer without calling step again, an older tick none
     silence        nothing of the run for silence_timeout_s after hearing it, or no world at all
                    within wait_timeout_s: exit 1 with a one-line message
+    a key          (auth_key_file, --auth-key: a run started with tools/fleet run --auth-key)
+                   every message published is signed for the run (auth.py), every message heard
+                   must be: the run is learnt only from an ANNOUNCE signed for it, the rest is
+                   dropped and counted; without a key a signed run says it wants one
 """
 
 import argparse
@@ -18,7 +22,7 @@ import struct
 import sys
 import time
 
-from . import commands, messages, sensors
+from . import auth, commands, messages, sensors
 
 DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0"
 HELLO_INTERVAL_S = 0.2
@@ -40,7 +44,9 @@ class Agent:
 
     def __init__(self, robot_id, lcm_url=DEFAULT_LCM_URL, run_id=None, controller="python",
                  silence_timeout_s=5.0, wait_timeout_s=60.0, out=None, err=None,
-                 lcm_factory=_default_lcm, clock=time.monotonic, wait=select.select):
+                 lcm_factory=_default_lcm, clock=time.monotonic, wait=select.select,
+                 auth_key_file=None):
+        """auth_key_file: the run's key file (tools/fleet keygen); auth.KeyFileError if unusable."""
         self.robot_id = int(robot_id)
         self.lcm_url = lcm_url
         self.run_id = run_id or ""
@@ -62,6 +68,11 @@ class Agent:
         self._last_command = None    # encoded answer to _last_tick
         self._last_heard = None
         self._next_hello = 0.0
+        self._secret = auth.load_key_file(auth_key_file) if auth_key_file else None
+        # The run's key, once its run id is known (given, or from a signed ANNOUNCE); keyed only.
+        self._key = auth.run_key(self._secret, self.run_id) if self._secret and self.run_id else None
+        self.bad_signatures = 0      # messages of a keyed run dropped for their signature
+        self._signed_unheard = False  # unkeyed, and the run's messages carry signatures
         self._control = lcm_factory(lcm_url)
         self._lane = self._control   # until WELCOME names the robot's lane
         self._sensors_channel = f"FLEET_SENSORS_{self.robot_id}"
@@ -87,10 +98,11 @@ class Agent:
                 self._next_hello = now + HELLO_INTERVAL_S
             if self._last_heard is None and now - start > self.wait_timeout_s:
                 return self._fail(EXIT_SILENT, f"no world answered within {self.wait_timeout_s:.0f}"
-                                               f" s on {self.lcm_url}, exiting")
+                                               f" s on {self.lcm_url}, exiting" + self._auth_note())
             if self._last_heard is not None and now - self._last_heard > self.silence_timeout_s:
                 return self._fail(EXIT_SILENT, f"the world has been silent for "
-                                               f"{self.silence_timeout_s:.1f} s, exiting")
+                                               f"{self.silence_timeout_s:.1f} s, exiting"
+                                  + self._auth_note())
             self._handle(POLL_S)
         return self._exit
 
@@ -102,6 +114,32 @@ class Agent:
         print(f"fleet_agent {self.robot_id}: {text}", file=self._err, flush=True)
         self._exit = code
         return code
+
+    def _auth_note(self):
+        if self._signed_unheard:
+            return " (the run's messages are signed: pass its key file, --auth-key FILE)"
+        if self.bad_signatures:
+            return (f" ({self.bad_signatures} messages had a bad signature: another key, or "
+                    "another run)")
+        return ""
+
+    def _publish(self, lane, channel, payload):
+        if self._secret is not None:
+            payload = auth.sign(self._key, channel, payload)
+        lane.publish(channel, payload)
+
+    def _heard(self, channel, data, run_id):
+        """The message's bytes when this agent may hear them (keyed: signed for run_id), else None."""
+        if self._secret is None:
+            if auth.has_trailer(data):
+                self._signed_unheard = True
+            return data
+        key = self._key if self._key is not None and run_id == self.run_id else \
+            auth.run_key(self._secret, run_id)
+        payload = auth.verify(key, channel, data)
+        if payload is None:
+            self.bad_signatures += 1
+        return payload
 
     def _handle(self, timeout_s):
         instances = [self._control] if self._lane is self._control else [self._control, self._lane]
@@ -115,7 +153,7 @@ class Agent:
         msg.utime = int(time.time() * 1e6)
         msg.run_id, msg.tick, msg.robot_id = self.run_id, self._last_tick, self.robot_id
         msg.controller, msg.pid, msg.host = self.controller, os.getpid(), socket.gethostname()
-        self._control.publish("FLEET_HELLO", msg.encode())
+        self._publish(self._control, "FLEET_HELLO", msg.encode())
 
     def _on_control(self, channel, data):
         control_t = self._types["run_control_t"]
@@ -123,10 +161,17 @@ class Agent:
             msg = control_t.decode(data)
         except (ValueError, struct.error):  # another type on the channel: not ours
             return
+        # Keyed, a run is adopted only from an ANNOUNCE signed for it, and heard only signed.
+        if self.run_id and msg.run_id != self.run_id:
+            return
+        if self._heard(channel, data, msg.run_id) is None:
+            return
         if not self.run_id and msg.kind == control_t.ANNOUNCE:
             self.run_id = msg.run_id
         if msg.run_id != self.run_id:
             return
+        if self._secret is not None and self._key is None:
+            self._key = auth.run_key(self._secret, self.run_id)
         self._last_heard = self._clock()
         mine = msg.robot_id == self.robot_id and msg.pid == os.getpid()
         if msg.kind == control_t.WELCOME and mine and not self.welcomed:
@@ -150,6 +195,8 @@ class Agent:
             return
         if msg.run_id != self.run_id or msg.robot_id != self.robot_id:
             return
+        if self._heard(channel, data, msg.run_id) is None:
+            return
         self._last_heard = self._clock()
         if not self.welcomed or msg.tick < self._last_tick or self._exit is not None:
             return  # before WELCOME the world re-sends; an older tick is stale
@@ -162,7 +209,7 @@ class Agent:
                 return
             self._last_command, self._last_tick = command.encode(), msg.tick
             self.answered += 1
-        self._lane.publish(self._command_channel, self._last_command)
+        self._publish(self._lane, self._command_channel, self._last_command)
 
 
 def run_from_command_line(step, description="Drive one Fleet robot from Python.", argv=None):
@@ -177,11 +224,16 @@ def run_from_command_line(step, description="Drive one Fleet robot from Python."
                         help="exit when the world is silent this long [s]")
     parser.add_argument("--wait-timeout", type=float, default=60.0, metavar="S",
                         help="exit when no world appears within this [s]")
+    parser.add_argument("--auth-key", metavar="FILE",
+                        help="the run's key file (tools/fleet keygen): sign and check messages")
     args = parser.parse_args(argv)
     try:
         agent = Agent(args.id, args.lcm_url, args.run_id, silence_timeout_s=args.silence_timeout,
-                      wait_timeout_s=args.wait_timeout)
+                      wait_timeout_s=args.wait_timeout, auth_key_file=args.auth_key)
         return agent.run(step)
+    except auth.KeyFileError as error:
+        print(f"fleet_agent: {error}", file=sys.stderr)
+        return EXIT_FAILURE
     except messages.TypesNotFound as error:
         print(error, file=sys.stderr)
         return EXIT_FAILURE

@@ -3,6 +3,9 @@
 import io
 import os
 
+import pytest
+
+from fleet_agent import auth
 from fleet_agent import EXIT_BAD_COMMAND, EXIT_DONE, EXIT_REFUSED, EXIT_SILENT, Agent, Velocity
 
 URL = "memq://control"
@@ -147,3 +150,69 @@ def test_a_subclass_overrides_step(bus, types):
     bus.at(0.3, URL, "FLEET_CONTROL", control(types, ctl.STOP))
     assert agent.run() == EXIT_DONE
     assert bus.sent("FLEET_COMMAND_0", "robot_command_t")[0].v_mps == 0.5
+
+
+# ---- signed runs (tools/fleet run --auth-key) --------------------------------------------------
+
+SECRET_HEX = "00112233445566778899aabbccddeeff00112233445566778899aabbccddeeff"
+
+
+def key_file(tmp_path, text=SECRET_HEX + "\n", mode=0o600):
+    path = tmp_path / "fleet.key"
+    path.write_text(text)
+    path.chmod(mode)
+    return path
+
+
+def signed(channel, msg, run_id="run1"):
+    key = auth.run_key(bytes.fromhex(SECRET_HEX), run_id)
+    return auth.sign(key, channel, msg.encode())
+
+
+def test_a_keyed_agent_joins_only_a_run_signed_for_it_and_signs_what_it_sends(bus, types, tmp_path):
+    ctl = types["run_control_t"]
+    agent, out, _ = make_agent(bus, auth_key_file=str(key_file(tmp_path)))
+    bus.at(0.1, URL, "FLEET_CONTROL", control(types, ctl.ANNOUNCE, run_id="forged"))  # unsigned
+    bus.at(0.5, URL, "FLEET_CONTROL", signed("FLEET_CONTROL", control(types, ctl.ANNOUNCE)))
+    bus.at(0.9, URL, "FLEET_CONTROL", signed("FLEET_CONTROL", welcome(types)))
+    bus.at(1.0, URL, "FLEET_SENSORS_0", sensors(types, 0))                             # unsigned
+    bus.at(1.1, URL, "FLEET_SENSORS_0", signed("FLEET_SENSORS_0", sensors(types, 1)))
+    bus.at(1.2, URL, "FLEET_CONTROL", control(types, ctl.STOP))                        # unsigned
+    bus.at(1.3, URL, "FLEET_CONTROL", signed("FLEET_CONTROL", control(types, ctl.STOP)))
+    step = Recorder()
+    assert agent.run(step) == EXIT_DONE
+    assert agent.run_id == "run1", "the forged ANNOUNCE was not adopted"
+    assert step.ticks == [1], "the unsigned tick was dropped"
+    assert agent.bad_signatures == 3
+    key = auth.run_key(bytes.fromhex(SECRET_HEX), "run1")
+    sent = [(c, d) for _, c, d in bus.published]
+    assert sent and all(auth.verify(key, c, d) is not None for c, d in sent), "every message signed"
+    assert [c for c, _ in sent].count("FLEET_COMMAND_0") == 1
+    assert "joined run run1" in out.getvalue()
+
+
+def test_an_unkeyed_agent_on_a_signed_run_says_it_needs_the_key(bus, types):
+    ctl = types["run_control_t"]
+    agent, _, err = make_agent(bus, silence_timeout_s=2.0)
+    bus.at(0.1, URL, "FLEET_CONTROL", signed("FLEET_CONTROL", control(types, ctl.ANNOUNCE)))
+    # The world drops the agent's unsigned hellos: it never welcomes it.
+    assert agent.run(Recorder()) == EXIT_SILENT
+    assert err.getvalue() == ("fleet_agent 0: the world has been silent for 2.0 s, exiting (the "
+                              "run's messages are signed: pass its key file, --auth-key FILE)\n")
+
+
+def test_a_key_file_open_to_others_or_too_short_is_one_line(tmp_path):
+    with pytest.raises(auth.KeyFileError, match="chmod 600"):
+        Agent(0, URL, auth_key_file=str(key_file(tmp_path, mode=0o644)), lcm_factory=lambda url: None)
+    with pytest.raises(auth.KeyFileError, match="at least 32"):
+        Agent(0, URL, auth_key_file=str(key_file(tmp_path, text="abcd\n")), lcm_factory=lambda url: None)
+
+
+def test_a_keyed_agent_given_the_run_id_signs_its_first_hellos(bus, types, tmp_path):
+    ctl = types["run_control_t"]
+    agent, _, _ = make_agent(bus, run_id="run1", auth_key_file=str(key_file(tmp_path)))
+    bus.at(0.5, URL, "FLEET_CONTROL", signed("FLEET_CONTROL", control(types, ctl.STOP)))
+    assert agent.run(Recorder()) == EXIT_DONE
+    key = auth.run_key(bytes.fromhex(SECRET_HEX), "run1")
+    hellos = [d for _, c, d in bus.published if c == "FLEET_HELLO"]
+    assert hellos and all(auth.verify(key, "FLEET_HELLO", d) is not None for d in hellos)

@@ -1,5 +1,6 @@
 """Signed Fleet messages, the Python side of protocol/message_auth.h (docs/reliability.md,
-"Signed messages"). Pure standard library (hmac, hashlib); no LCM.
+"Signed messages"). Pure standard library (hmac, hashlib); no LCM. Agent(auth_key_file=...)
+uses it; it stands alone for other tools too (`from fleet_agent import auth`).
 
 A keyed run's every LCM message is its usual encoding followed by a trailer:
 ``b"FLA1" + HMAC-SHA256(run_key, channel + b"\\0" + payload)`` with
@@ -7,10 +8,10 @@ A keyed run's every LCM message is its usual encoding followed by a trailer:
 
 An agent with a key, per message it receives on ``channel`` with bytes ``data``::
 
-    secret = fleet_auth.load_key_file(path)        # once; KeyFileError is one line
-    key = fleet_auth.run_key(secret, announce.run_id)  # from an ANNOUNCE that verifies with it
-    payload = fleet_auth.verify(key, channel, data)    # None: drop it
-    lc.publish(channel, fleet_auth.sign(key, channel, msg.encode()))
+    secret = auth.load_key_file(path)        # once; KeyFileError is one line
+    key = auth.run_key(secret, announce.run_id)  # from an ANNOUNCE that verifies with it
+    payload = auth.verify(key, channel, data)    # None: drop it
+    lc.publish(channel, auth.sign(key, channel, msg.encode()))
 """
 
 import hashlib
