@@ -5,6 +5,7 @@ target_link_libraries(agent_test_support PUBLIC fleet_controller fleet_run_core 
 fleet_warnings(agent_test_support)
 
 fleet_add_test(agent_params_test SOURCES params_test.cc LIBS fleet_controller)
+fleet_add_test(agent_hello_backoff_test SOURCES hello_backoff_test.cc LIBS fleet_agent_process)
 fleet_add_test(agent_thresholds_test SOURCES thresholds_test.cc LIBS agent_test_support)
 fleet_add_test(agent_rule_table_test SOURCES rule_table_test.cc LIBS fleet_controller)
 fleet_add_test(agent_thesis_controller_test SOURCES thesis_controller_test.cc
