@@ -2,7 +2,8 @@
 //
 //   FLEET_CONTROL (ANNOUNCE: learn run id; WELCOME: scenario params; STOP: exit)
 //   FLEET_SENSORS_<id> ──> Observation ──> Controller::step ──> FLEET_COMMAND_<id>
-//   FLEET_HELLO <── repeated until welcomed
+//   FLEET_HELLO <── repeated until welcomed, with backoff (hello_backoff.h), on the
+//                   robot's lane; the world answers there (lcm_run_bus.h)
 // With a key (auth_secret, protocol/message_auth.h) it signs what it sends and
 // hears only what the world signed: ANNOUNCE too, so a forger cannot name the run.
 // A re-sent tick is answered with the same command: no tick is computed twice.
@@ -23,6 +24,11 @@ struct AgentOptions {
   int robot_id{};
   std::string lcm_url;
   std::string run_id;                     // empty: join the first run announced
+  // The run's robot lanes (fleet-sim --lanes, protocol/lanes.h) when the launcher
+  // knows them: the first hello goes on the robot's lane at once. Unset: learnt
+  // from the world's first control message (after 0.2 s without one: hello on
+  // the control lane).
+  std::optional<int> lanes;
   std::vector<uint8_t> auth_secret;       // --auth-key: sign and verify every message (empty: none)
   std::optional<std::string> controller;  // set: overrides the scenario's
   std::map<std::string, double> params;   // --param overrides, applied last

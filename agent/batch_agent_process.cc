@@ -13,6 +13,7 @@
 #include <fleet/sensors_batch_t.hpp>
 
 #include "agent/agent_auth.h"
+#include "agent/hello_backoff.h"
 #include "agent/robot_agent.h"
 #include "common/process_stats.h"
 #include "common/stop_flag.h"
@@ -23,8 +24,6 @@
 namespace fleet::agent {
 namespace {
 
-constexpr int64_t kHelloIntervalUs = 200000;
-
 class BatchAgentProcess {
  public:
   BatchAgentProcess(const AgentOptions& options, const std::vector<int>& ids)
@@ -33,12 +32,14 @@ class BatchAgentProcess {
         host_(common::host_name()),
         pid_(getpid()),
         first_(ids.front()),
+        backoff_(ids.front()),
         auth_(options.auth_secret, options.run_id) {
     for (int id : ids) robots_.emplace(id, RobotAgent(id, options.controller, options.params, options.make));
     control_ = &lcm_.at(options.lcm_url);
     lane_ = control_;  // until robot first_'s WELCOME names its lane
     control_->subscribe(protocol::kControlChannel, &BatchAgentProcess::on_control, this);
     control_->subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
+    if (options.lanes) learn_lanes(*options.lanes);
   }
 
   int run() {
@@ -46,16 +47,19 @@ class BatchAgentProcess {
     while (!exit_code_) {
       if (common::stop_requested()) return kAgentExitDone;
       const int64_t now = common::monotonic_us();
-      if (!run_id_.empty() && welcomed_ < robots_.size() && now >= next_hello_us_) {
+      // As fleet-agent's: hellos wait for the lane count and go on robot first_'s lane,
+      // where the world answers each (every robot's WELCOME comes on that one lane).
+      if (!run_id_.empty() && (lanes_known_ || now - start_us >= kHelloFirstIntervalUs) && welcomed_ < robots_.size() &&
+          now >= next_hello_us_) {
         send_hellos();
-        next_hello_us_ = now + kHelloIntervalUs;
+        next_hello_us_ = now + backoff_.next_interval_us();
       }
       if (last_heard_us_ == 0 && now - start_us > static_cast<int64_t>(options_.wait_timeout_s * 1e6)) {
         std::fprintf(stderr, "fleet-agent %s: no world answered within %.0f s on %s, exiting%s\n", name().c_str(),
                      options_.wait_timeout_s, options_.lcm_url.c_str(), auth_.bad_signature_note().c_str());
         return kAgentExitSilent;
       }
-      if (last_heard_us_ != 0 && now - last_heard_us_ > static_cast<int64_t>(options_.silence_timeout_s * 1e6)) {
+      if (silent_since(now)) {
         std::fprintf(stderr, "fleet-agent %s: the world has been silent for %.1f s, exiting\n", name().c_str(),
                      options_.silence_timeout_s);
         return kAgentExitSilent;
@@ -66,6 +70,16 @@ class BatchAgentProcess {
   }
 
  private:
+  // The world said nothing of this run for --silence-timeout. A process that got no
+  // CPU for that long (1000 agents on 2 cores) first reads what waited for it.
+  bool silent_since(int64_t now) {
+    const int64_t limit = static_cast<int64_t>(options_.silence_timeout_s * 1e6);
+    if (last_heard_us_ == 0 || now - last_heard_us_ <= limit) return false;
+    for (int i = 0; i < 100000 && lcm_.handle_timeout(0) > 0; ++i) {
+    }
+    return now - last_heard_us_ > limit;
+  }
+
   std::string name() const {
     return std::to_string(first_) + "-" + std::to_string(robots_.rbegin()->first);
   }
@@ -83,7 +97,7 @@ class BatchAgentProcess {
       hello.host = host_;
       hello.batch_first = first_;
       hello.batch_count = static_cast<int32_t>(robots_.size());
-      auth_.publish(*control_, protocol::kHelloChannel, hello);
+      auth_.publish(*lane_, protocol::kHelloChannel, hello);
     }
   }
 
@@ -103,6 +117,7 @@ class BatchAgentProcess {
       return;
     }
     last_heard_us_ = common::monotonic_us();
+    if (!lanes_known_ || (msg.lanes != lanes_ && welcomed_ == 0)) learn_lanes(msg.lanes);  // --lanes was wrong
     auto robot = robots_.find(msg.robot_id);
     const bool for_me = robot != robots_.end() && msg.pid == pid_;
     if (msg.kind == fleet::run_control_t::WELCOME && for_me && !robot->second.welcomed()) {
@@ -132,9 +147,28 @@ class BatchAgentProcess {
     }
   }
 
+  // Robot first_'s lane (see fleet-agent's learn_lanes): hellos and WELCOMEs go there.
+  void learn_lanes(int32_t lanes) {
+    lanes_known_ = true;
+    lanes_ = lanes;
+    if (lanes <= 0) {
+      lane_ = control_;
+      lane_url_.clear();
+      return;
+    }
+    open_lane(protocol::LaneLayout{lanes}.robot_url(options_.lcm_url, first_));
+  }
+
   void join_lane(const std::string& url) {
-    if (url.empty() || url == options_.lcm_url || lane_ != control_) return;
+    if (url == options_.lcm_url) return;
+    open_lane(url);
+  }
+
+  void open_lane(const std::string& url) {
+    if (url.empty() || url == lane_url_) return;
     lane_ = &lcm_.at(url);
+    lane_url_ = url;
+    lane_->subscribe(protocol::kControlChannel, &BatchAgentProcess::on_control, this);
     lane_->subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
   }
 
@@ -177,9 +211,13 @@ class BatchAgentProcess {
   protocol::LcmGroup lcm_;
   lcm::LCM* control_{};
   lcm::LCM* lane_{};
+  std::string lane_url_;  // empty: the control URL
+  bool lanes_known_{false};
+  int32_t lanes_{-1};
   fleet::commands_batch_t commands_;
   int64_t last_heard_us_{0};
   int64_t next_hello_us_{0};
+  HelloBackoff backoff_;
   std::optional<int> exit_code_;
   AgentAuth auth_;
 };

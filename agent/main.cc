@@ -62,6 +62,10 @@ int do_main(int argc, char** argv) {
   id_flag->excludes(ids_flag);
   app.add_option("--lcm-url", options.lcm_url, "LCM provider")->type_name("URL");
   app.add_option("--run-id", options.run_id, "join only this run (empty: the first run announced)")->type_name("ID");
+  int lanes = -1;
+  app.add_option("--lanes", lanes,
+                 "the run's robot lanes (fleet-sim --lanes; default: learnt from the world's first control message)")
+      ->type_name("K")->check(fleet::common::at_least(0));
   std::string auth_key;
   app.add_option("--auth-key", auth_key,
                  "sign every message and accept only the world's signed ones, with the secret in FILE (the "
@@ -78,6 +82,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--wait-timeout", options.wait_timeout_s, "exit when no world appears this long [s]")
       ->type_name("SEC");
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
+  if (lanes >= 0) options.lanes = lanes;
   if (id_flag->count() == 0 && ids.empty()) throw fleet::common::FlagError("--id N or --ids A-B is required (see --help)");
   std::vector<int> batch;
   if (!ids.empty()) batch = fleet::common::parse_id_range(ids, "--ids");

@@ -23,7 +23,11 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
     : auth_(std::move(auth)) {
   control_ = &lcm_.at(layout.control_url(base_url));
   world_lane_ = &lcm_.at(layout.world_url(base_url));
-  control_->subscribe(protocol::kHelloChannel, &LcmRunBus::on_hello, this);
+  auto hear_hellos = [this](lcm::LCM* lane) {
+    hello_lanes_.push_back(std::make_unique<HelloLane>(HelloLane{this, lane}));
+    lane->subscribeFunction(protocol::kHelloChannel, &LcmRunBus::on_hello_at, hello_lanes_.back().get());
+  };
+  hear_hellos(control_);
   std::vector<std::string> lane_urls;
   for (int id = 0; id < robot_count; ++id) {
     const std::string url = layout.robot_url(base_url, id);
@@ -33,6 +37,7 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
       lane_urls.push_back(url);
       robot_lane_.back()->subscribe("FLEET_COMMAND_[0-9]+", &LcmRunBus::on_command, this);
       robot_lane_.back()->subscribe("FLEET_COMMAND_BATCH_[0-9]+", &LcmRunBus::on_command_batch, this);
+      if (robot_lane_.back() != control_) hear_hellos(robot_lane_.back());
     }
   }
   batch_of_.assign(static_cast<size_t>(robot_count), -1);
@@ -84,7 +89,10 @@ void LcmRunBus::publish_scene(const fleet::scene_t& msg) { send(world_lane_, pro
 
 void LcmRunBus::publish_event(const fleet::fleet_event_t& msg) { send(control_, protocol::kEventsChannel, msg); }
 
-void LcmRunBus::publish_control(const fleet::run_control_t& msg) { send(control_, protocol::kControlChannel, msg); }
+void LcmRunBus::publish_control(const fleet::run_control_t& msg) {
+  const bool answer = msg.kind == fleet::run_control_t::WELCOME || msg.kind == fleet::run_control_t::REFUSE;
+  send(answer && answer_lane_ != nullptr ? answer_lane_ : control_, protocol::kControlChannel, msg);
+}
 
 void LcmRunBus::wait(int timeout_ms, RunInbox& inbox) {
   flush_batches();
@@ -104,7 +112,11 @@ int LcmRunBus::verified_size(const lcm::ReceiveBuffer* buffer, const std::string
   return static_cast<int>(*payload);
 }
 
-void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+void LcmRunBus::on_hello_at(const lcm::ReceiveBuffer* buffer, const std::string& channel, HelloLane* at) {
+  at->bus->on_hello(buffer, channel, at->lane);
+}
+
+void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, lcm::LCM* lane) {
   if (inbox_ == nullptr) return;
   const int size = verified_size(buffer, channel);
   if (size < 0) return;
@@ -122,7 +134,9 @@ void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& ch
   } else if (hello.robot_id >= 0 && hello.robot_id < n && hello.batch_count == 0) {
     batch_of_[static_cast<size_t>(hello.robot_id)] = -1;  // a rejoining single agent
   }
+  answer_lane_ = lane;  // the coordinator answers within on_hello
   inbox_->on_hello(hello);
+  answer_lane_ = nullptr;
 }
 
 void LcmRunBus::on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel) {

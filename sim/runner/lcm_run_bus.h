@@ -4,8 +4,15 @@
 // key (message_auth.h) every message it publishes is signed, and a hello or a
 // command whose signature is missing or wrong is dropped before decoding and
 // counted (Rejection::kBadSignature).
+//
+// Hellos are heard on the control lane (Python agents, older agents) and on every
+// robot lane (fleet-agent says hello on its robot's lane once a control message
+// told it the lane count); the WELCOME or REFUSE that answers a hello goes out on
+// the lane the hello came in on, so with lanes no process hears another lane's
+// handshake.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,7 +40,12 @@ class LcmRunBus : public RunBus {
   void wait(int timeout_ms, RunInbox& inbox) override;
 
  private:
-  void on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel);
+  struct HelloLane {
+    LcmRunBus* bus;
+    lcm::LCM* lane;
+  };
+  static void on_hello_at(const lcm::ReceiveBuffer* buffer, const std::string& channel, HelloLane* at);
+  void on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, lcm::LCM* lane);
   void on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void flush_batches();
@@ -47,6 +59,8 @@ class LcmRunBus : public RunBus {
   lcm::LCM* world_lane_{};             // FLEET_WORLD
   std::vector<lcm::LCM*> robot_lane_;  // by robot id: its sensors and commands
   RunInbox* inbox_{};                  // set while waiting
+  std::vector<std::unique_ptr<HelloLane>> hello_lanes_;  // the subscriptions' contexts
+  lcm::LCM* answer_lane_{};            // while a hello is handled: where it came in
   // Batched agents (hello_t.batch_*): robot id -> its batch's first robot, -1 for none;
   // the sensor messages of a batch wait here for the next wait() and go as one message.
   std::vector<int> batch_of_;

@@ -111,6 +111,10 @@ std::vector<std::string> FleetRun::agent_command(int id) const {
                                std::string("--run-id"), run_id_}) {
     argv.push_back(a);
   }
+  if (spec_.agent_program.empty()) {  // as the launcher starts fleet-agent: with the run's lanes
+    argv.push_back("--lanes");
+    argv.push_back(std::to_string(spec_.lanes));
+  }
   argv.insert(argv.end(), spec_.agent_args.begin(), spec_.agent_args.end());
   return argv;
 }

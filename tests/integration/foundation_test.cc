@@ -1,12 +1,17 @@
 // The first vertical slice end to end: real fleet-sim, fleet-agent and
 // lcm-logger processes on a private udpm URL, real log files.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <set>
 #include <thread>
 
+#include <fleet/hello_t.hpp>
+#include <fleet/run_control_t.hpp>
 #include <fleet/scene_t.hpp>
 #include <fleet/world_state_t.hpp>
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include "tests/integration/fleet_run.h"
 #include "tools/log/log_reader.h"
@@ -134,6 +139,57 @@ TEST(Foundation, LanesChangeTheTrafficNotTheRun) {
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
   EXPECT_TRUE(one_url.leftovers().empty());
   EXPECT_TRUE(lanes.leftovers().empty());
+}
+
+// What a process on the control lane (port P) hears of the handshake.
+struct ControlLaneEar {
+  explicit ControlLaneEar(const std::string& url) : lcm(url) {
+    lcm.subscribe("FLEET_HELLO", &ControlLaneEar::on_hello, this);
+    lcm.subscribe("FLEET_CONTROL", &ControlLaneEar::on_control, this);
+    thread = std::thread([this] {
+      while (!stop) lcm.handleTimeout(20);
+    });
+  }
+  ~ControlLaneEar() {
+    stop = true;
+    thread.join();
+  }
+  void on_hello(const lcm::ReceiveBuffer*, const std::string&) { ++hellos; }
+  void on_control(const lcm::ReceiveBuffer* buffer, const std::string&) {
+    fleet::run_control_t msg;
+    if (msg.decode(buffer->data, 0, buffer->data_size) < 0) return;
+    if (msg.kind == fleet::run_control_t::ANNOUNCE) ++announces;
+    if (msg.kind == fleet::run_control_t::WELCOME) ++welcomes;
+  }
+  lcm::LCM lcm;
+  std::atomic<int> hellos{0}, welcomes{0}, announces{0};
+  std::atomic<bool> stop{false};
+  std::thread thread;
+};
+
+// At 1000 robots every process heard every hello and every WELCOME on the control
+// lane and the handshake never converged: with lanes, fleet-agent's hello and the
+// world's answer travel on the robot's lane, and the control lane hears neither.
+TEST(Foundation, WithLanesTheHandshakeTravelsOnTheRobotsLanesNotTheControlLane) {
+  RunSpec spec{"circle_8", 8, {"--max-time", "3", "--deadline-ms", "1500"}};
+  spec.lanes = 4;  // two robots per lane: each agent also hears its lane-mate's handshake
+  FleetRun run("handshake_on_lanes", spec);
+  ControlLaneEar ear(run.url());
+  run.start();
+  ASSERT_EQ(run.finish(), 0);
+  EXPECT_GT(ear.announces.load(), 0) << "the ear heard nothing of the run";
+  EXPECT_EQ(ear.hellos.load(), 0);
+  EXPECT_EQ(ear.welcomes.load(), 0);
+  // The handshake happened, on the lanes (the logger records them all): every robot welcomed.
+  std::set<int> said_hello;
+  for (const auto& h : log::read_channel<fleet::hello_t>(run.log_path(), "FLEET_HELLO")) said_hello.insert(h.robot_id);
+  std::set<int> welcomed;
+  for (const auto& c : log::read_channel<fleet::run_control_t>(run.log_path(), "FLEET_CONTROL")) {
+    if (c.kind == fleet::run_control_t::WELCOME) welcomed.insert(c.robot_id);
+  }
+  EXPECT_EQ(said_hello.size(), 8u);
+  EXPECT_EQ(welcomed.size(), 8u);
+  EXPECT_TRUE(run.leftovers().empty());
 }
 
 }  // namespace

@@ -314,6 +314,8 @@ class Run:
         argv = [agent_exe, "--id", str(robot_id), "--lcm-url", self.url]
         if with_run_id:
             argv += ["--run-id", self.run_id]
+        # the layout the world was given: the agent's first hello goes on its robot's lane at once
+        argv += ["--lanes", str(self.lanes)]
         argv += self.auth_argv()
         if self.args.controller:
             argv += ["--controller", self.args.controller]
