@@ -14,6 +14,8 @@ namespace {
 
 constexpr double kAnnounceIntervalS = 0.2;
 constexpr double kHeartbeatIntervalS = 0.5;
+// Lockstep re-sends to a stalled exchange back off to this many retry intervals apart.
+constexpr int64_t kMaxRetryGaps = 16;
 
 int64_t sim_utime(double sim_time_s) { return static_cast<int64_t>(std::llround(sim_time_s * 1e6)); }
 
@@ -266,15 +268,38 @@ void RunCoordinator::lockstep_exchange() {
   loop_.sense_all(waiting, tick_);  // every ray of the tick at once, on the World's threads
   for (int id : waiting) publish_sensors(id);
   const bool timed = !waiting.empty();
+  // Re-sends go out only when the exchange has stalled: no command for the retry
+  // gap since the sensors went out, the last command or the last re-send, and
+  // each re-send without progress since the one before doubles the gap (up to
+  // kMaxRetryGaps times --retry-ms). The gap a tick starts with adapts like TCP's
+  // retransmission timeout: after a tick that needed no re-send it is --retry-ms
+  // or twice the smoothed exchange time of such ticks (SRTT, gain 1/8), whichever
+  // is longer; after a tick that did, the gap of its last re-send (Karn's rule:
+  // a re-sent tick's time is no sample), at most a quarter of the deadline. At
+  // 1000 agent processes on 2 cores a tick takes seconds however prompt the
+  // agents are, and re-sending every 20 ms to everyone still waiting multiplied
+  // the tick's traffic (each re-send also wakes the robot's lane-mates and draws
+  // a cached answer) until the agents fell behind for good. A re-send never
+  // changes what is computed: the agent answers a repeated tick with the same
+  // command.
   const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
   const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
-  int64_t next_retry_us = start_us + retry_us;
+  if (retry_base_us_ == 0) retry_base_us_ = retry_us;
+  int64_t retry_gap_us = retry_base_us_;
+  int64_t last_resend_gap_us = 0;  // the gap that elapsed before the latest re-send
+  int64_t next_retry_us = start_us + retry_gap_us;
+  size_t still_waiting = waiting.size();
   while (true) {
     waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
                                  [this](int id) { return agents_[static_cast<size_t>(id)].answered; }),
                   waiting.end());
     if (waiting.empty()) break;
     const int64_t now = clock_.now_us();
+    if (waiting.size() < still_waiting) {  // progress: the agents are getting through
+      still_waiting = waiting.size();
+      if (last_resend_gap_us > 0) retry_gap_us = last_resend_gap_us;  // undo the doubling
+      next_retry_us = now + retry_gap_us;
+    }
     if (std::all_of(waiting.begin(), waiting.end(), [this](int id) { return agents_[static_cast<size_t>(id)].silent; })) {
       for (int id : waiting) miss_deadline(id, now);
       break;
@@ -286,13 +311,24 @@ void RunCoordinator::lockstep_exchange() {
     if (now >= next_retry_us) {
       for (int id : waiting) publish_sensors(id);
       resent_sensors_ += static_cast<int64_t>(waiting.size());
-      next_retry_us = now + retry_us;
+      last_resend_gap_us = retry_gap_us;
+      retry_gap_us = std::min(retry_gap_us * 2, std::max(retry_us * kMaxRetryGaps, 4 * retry_base_us_));
+      next_retry_us = now + retry_gap_us;
     }
     maybe_heartbeat(now);
     const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
     bus_.wait(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)), *this);
   }
-  if (timed) exchange_ms_.push_back(static_cast<float>(clock_.now_us() - start_us) * 1e-3f);
+  if (timed) {
+    const int64_t exchange_us = clock_.now_us() - start_us;
+    exchange_ms_.push_back(static_cast<float>(exchange_us) * 1e-3f);
+    if (last_resend_gap_us == 0) {
+      smoothed_exchange_us_ += (static_cast<double>(exchange_us) - smoothed_exchange_us_) / 8.0;
+      retry_base_us_ = std::max(retry_us, static_cast<int64_t>(2.0 * smoothed_exchange_us_));
+    } else {
+      retry_base_us_ = std::max(retry_us, std::min(last_resend_gap_us, (deadline_us - start_us) / 4));
+    }
+  }
   for (int id = 0; id < loop_.robot_count(); ++id) {
     AgentSlot& agent = agents_[static_cast<size_t>(id)];
     loop_.set_input(id, needs_command(id) && agent.answered ? agent.input : brake_input());

@@ -141,6 +141,8 @@ class RunCoordinator : private RunInbox {
   int64_t overruns_{0};
   int64_t resent_sensors_{0};
   std::vector<float> exchange_ms_;  // lockstep: sensors out -> last command in, per tick
+  double smoothed_exchange_us_{0.0};  // lockstep: exchange time of ticks without re-sends, gain 1/8
+  int64_t retry_base_us_{0};          // lockstep: the re-send gap a tick starts with (0: --retry-ms)
   std::vector<int> waiting_;        // lockstep: robots whose command of this tick is missing
   std::string outcome_;
   std::string abort_reason_;

@@ -34,6 +34,20 @@ robots:
   return s;
 }
 
+// `n` robots in rows 4 m apart, each bound 40 m to the right.
+Scenario many_robots(int n, double max_time_s) {
+  std::string yaml = "name: many\nseed: 1\narena: {size_m: [400, 400], walls: true}\nrobots:\n";
+  for (int i = 0; i < n; ++i) {
+    const int x = -150 + 4 * (i % 20);
+    const int y = -150 + 4 * (i / 20);
+    yaml += "  - {start_m: [" + std::to_string(x) + ", " + std::to_string(y) + "], goal_m: [" + std::to_string(x + 40) +
+            ", " + std::to_string(y) + "]}\n";
+  }
+  Scenario s = parse_scenario(yaml, "many.yaml");
+  s.stepping.max_time_s = max_time_s;
+  return s;
+}
+
 // One scripted agent: answers each sensor message `latency` later with a fixed
 // forward force, unless frozen or dead.
 struct FakeAgent {
@@ -206,6 +220,38 @@ TEST(RunCoordinator, ALateAnswerIsReSentForAndTheFramesEqualAPromptRun) {
     ASSERT_EQ(prompt.frames[i].robots[1].speed_mps, late.frames[i].robots[1].speed_mps) << "tick " << i;
   }
   EXPECT_EQ(late.count_events(fleet::fleet_event_t::MISSED_DEADLINE), 0);
+}
+
+TEST(RunCoordinator, ATickWhoseAnswersKeepComingIsNotReSentEvenWhenItTakesLongerThanTheRetry) {
+  // 50 agents answering 1, 2, ... 50 ms after their sensors, as 1000 agents on 2 cores do
+  // over a longer span: the exchange never stalls for the 20 ms retry, so nothing is re-sent.
+  const Scenario s = many_robots(50, 0.5);
+  FakeBus bus(50);
+  for (size_t i = 0; i < bus.agents.size(); ++i) bus.agents[i].latency_us = static_cast<int64_t>(i + 1) * kMs;
+  const Outcome out = run(s, bus, options(bus));
+  EXPECT_EQ(out.code, kExitCompleted);
+  EXPECT_EQ(out.facts.ticks, 30);
+  EXPECT_EQ(out.facts.resent_sensors, 0);
+  for (const FakeAgent& a : bus.agents) EXPECT_EQ(a.sensors_seen, 30);  // one sensor message per tick
+  EXPECT_EQ(bus.count_events(fleet::fleet_event_t::MISSED_DEADLINE), 0);
+}
+
+TEST(RunCoordinator, AStalledTickIsReSentWithBackoffNotEveryRetryUntilTheAnswerComes) {
+  const Scenario s = two_robots(1.0);
+  FakeBus bus(2);
+  bus.agents[1].frozen_from_tick = 20;
+  bus.agents[1].frozen_for_us = 1500 * kMs;
+  ProcessOptions o = options(bus);
+  o.deadline_ms = 2000.0;
+  o.lost_timeout_s = 4.0;
+  const Outcome out = run(s, bus, o);
+  // Re-sent 20, 60, 140, 300, 620, 940, 1260 ms into the stall (the gap doubles to 16
+  // retries), not 75 times at every 20 ms; and still answered within the deadline.
+  EXPECT_GE(bus.agents[1].sensors_per_tick[20], 6);
+  EXPECT_LE(bus.agents[1].sensors_per_tick[20], 9);
+  EXPECT_EQ(bus.count_events(fleet::fleet_event_t::MISSED_DEADLINE), 0);
+  EXPECT_EQ(out.facts.ticks, 60);
+  EXPECT_EQ(bus.agents[0].sensors_per_tick[20], 1);  // the prompt agent was not re-sent to
 }
 
 TEST(RunCoordinator, NoAnswerByTheDeadlineBrakesTheRobotAndCountsAMissedDeadline) {
