@@ -269,19 +269,19 @@ void RunCoordinator::lockstep_exchange() {
   for (int id : waiting) publish_sensors(id);
   const bool timed = !waiting.empty();
   // Re-sends go out only when the exchange has stalled: no command for the retry
-  // gap since the sensors went out, the last command or the last re-send, and
-  // each re-send without progress since the one before doubles the gap (up to
-  // kMaxRetryGaps times --retry-ms). The gap a tick starts with adapts like TCP's
-  // retransmission timeout: after a tick that needed no re-send it is --retry-ms
-  // or twice the smoothed exchange time of such ticks (SRTT, gain 1/8), whichever
-  // is longer; after a tick that did, the gap of its last re-send (Karn's rule:
-  // a re-sent tick's time is no sample), at most a quarter of the deadline. At
-  // 1000 agent processes on 2 cores a tick takes seconds however prompt the
-  // agents are, and re-sending every 20 ms to everyone still waiting multiplied
-  // the tick's traffic (each re-send also wakes the robot's lane-mates and draws
-  // a cached answer) until the agents fell behind for good. A re-send never
-  // changes what is computed: the agent answers a repeated tick with the same
-  // command.
+  // gap since the sensors went out, the last command or the last re-send; each
+  // re-send doubles the gap (up to kMaxRetryGaps times --retry-ms, or four times
+  // the start when that is longer). The gap a tick starts with adapts like TCP's
+  // retransmission timeout: after a tick that needed no re-send, twice the
+  // smoothed exchange time of such ticks (SRTT: the first sample, then gain 1/8);
+  // after a tick that did, the gap of its last re-send (Karn's rule: a re-sent
+  // tick's time is no sample); never below --retry-ms, never above a quarter of
+  // the deadline. At 1000 agent processes on 2 cores a tick takes seconds however
+  // prompt the agents are, and re-sending every 20 ms to everyone still waiting
+  // multiplied the tick's traffic (each re-send also wakes the robot's lane-mates
+  // and draws a cached answer) until the agents fell behind for good. A re-send
+  // never changes what is computed: the agent answers a repeated tick with the
+  // same command.
   const int64_t retry_us = static_cast<int64_t>(options_.retry_ms * 1000.0);
   const int64_t deadline_us = start_us + static_cast<int64_t>(options_.deadline_ms * 1000.0);
   if (retry_base_us_ == 0) retry_base_us_ = retry_us;
@@ -297,7 +297,6 @@ void RunCoordinator::lockstep_exchange() {
     const int64_t now = clock_.now_us();
     if (waiting.size() < still_waiting) {  // progress: the agents are getting through
       still_waiting = waiting.size();
-      if (last_resend_gap_us > 0) retry_gap_us = last_resend_gap_us;  // undo the doubling
       next_retry_us = now + retry_gap_us;
     }
     if (std::all_of(waiting.begin(), waiting.end(), [this](int id) { return agents_[static_cast<size_t>(id)].silent; })) {
@@ -323,11 +322,13 @@ void RunCoordinator::lockstep_exchange() {
     const int64_t exchange_us = clock_.now_us() - start_us;
     exchange_ms_.push_back(static_cast<float>(exchange_us) * 1e-3f);
     if (last_resend_gap_us == 0) {
-      smoothed_exchange_us_ += (static_cast<double>(exchange_us) - smoothed_exchange_us_) / 8.0;
-      retry_base_us_ = std::max(retry_us, static_cast<int64_t>(2.0 * smoothed_exchange_us_));
+      const double sample = static_cast<double>(exchange_us);
+      smoothed_exchange_us_ = smoothed_exchange_us_ == 0.0 ? sample : smoothed_exchange_us_ + (sample - smoothed_exchange_us_) / 8.0;
+      retry_base_us_ = static_cast<int64_t>(2.0 * smoothed_exchange_us_);
     } else {
-      retry_base_us_ = std::max(retry_us, std::min(last_resend_gap_us, (deadline_us - start_us) / 4));
+      retry_base_us_ = last_resend_gap_us;
     }
+    retry_base_us_ = std::max(retry_us, std::min(retry_base_us_, (deadline_us - start_us) / 4));
   }
   for (int id = 0; id < loop_.robot_count(); ++id) {
     AgentSlot& agent = agents_[static_cast<size_t>(id)];

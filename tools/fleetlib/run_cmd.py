@@ -310,12 +310,12 @@ class Run:
         stdbuf = shutil.which("stdbuf")  # line-buffered status lines even through a pipe
         return ([stdbuf, "-oL"] if stdbuf else []) + argv
 
-    def agent_argv(self, agent_exe, robot_id, with_run_id=True):
+    def agent_argv(self, agent_exe, robot_id, with_run_id=True, with_lanes=True):
         argv = [agent_exe, "--id", str(robot_id), "--lcm-url", self.url]
         if with_run_id:
             argv += ["--run-id", self.run_id]
-        # the layout the world was given: the agent's first hello goes on its robot's lane at once
-        argv += ["--lanes", str(self.lanes)]
+        if with_lanes:  # the world's layout: fleet-agent's first hello goes on its robot's lane at once
+            argv += ["--lanes", str(self.lanes)]
         argv += self.auth_argv()
         if self.args.controller:
             argv += ["--controller", self.args.controller]
@@ -593,7 +593,8 @@ def print_commands_for_elsewhere(run, scenario_arg, robots, external, agent_exe)
         say("start them with: tools/fleet run "
             f"{shlex.quote(scenario_arg)} --agents-only --agents {robots} --lcm-url {url}")
     for robot_id in external:
-        argv = run.agent_argv(agent_exe, robot_id)
+        # any agent taking fleet-agent's flags (the Python SDK's too): it learns the lanes itself
+        argv = run.agent_argv(agent_exe, robot_id, with_lanes=False)
         say(f"robot {robot_id} is external: start its agent with: "
             + " ".join(shlex.quote(a) for a in argv))
 
