@@ -1,9 +1,10 @@
 // Lanes: spreading a run's traffic over several UDP ports of one multicast
 // group. On one port every process receives every robot's packets and drops
 // what it did not subscribe to, so lockstep cost grows as N^2. With lanes:
-//   port + 0   FLEET_HELLO, FLEET_CONTROL, FLEET_EVENTS   (everyone)
+//   port + 0   FLEET_CONTROL, FLEET_EVENTS (FLEET_HELLO of Python agents)   (everyone)
 //   port + 1   FLEET_WORLD                                (world, logger, viewers)
-//   port + 2 + (id % lanes)   FLEET_SENSORS_<id>, FLEET_COMMAND_<id>
+//   port + 2 + (id % lanes)   FLEET_SENSORS_<id>, FLEET_COMMAND_<id>, and
+//              fleet-agent's FLEET_HELLO with the WELCOME / REFUSE answering it
 // so an agent hears only the control lane and its own robot's lane.
 // lanes = 0 keeps everything on the one URL.
 //
