@@ -39,8 +39,9 @@ the run must be live or at least started), or an LCM URL; without one, the newes
 A run of more than 4 robots spreads its traffic over lanes (ports P, P+1, P+2+(id mod K); see
 docs/architecture.md): lcm-spy listens to one port, chosen with --lane:
   world     P+1: FLEET_WORLD (the default; P itself when the run has no lanes)
-  control   P:   FLEET_HELLO, FLEET_CONTROL, FLEET_EVENTS
-  ID        P+2+(ID mod K): robot ID's FLEET_SENSORS_<ID> and FLEET_COMMAND_<ID>
+  control   P:   FLEET_CONTROL, FLEET_EVENTS (and the hellos of agents that know no lanes)
+  ID        P+2+(ID mod K): robot ID's FLEET_HELLO, its WELCOME, FLEET_SENSORS_<ID> and
+            FLEET_COMMAND_<ID>
 Without lanes every channel is on P, whatever --lane says.
 
 --log LOG plays a log with lcm-logplayer-gui onto a private URL and starts lcm-spy on it.
