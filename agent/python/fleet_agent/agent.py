@@ -3,7 +3,8 @@ agent/agent_process.cc):
 
     FLEET_CONTROL  ANNOUNCE: learn the run id (unless given) | WELCOME (this id and pid): join the
                    robot's lane (lane_url) | REFUSE: exit 3 | STOP: exit 0
-    FLEET_HELLO    <- hello_t every 0.2 s until welcomed
+    FLEET_HELLO    <- hello_t until welcomed: after 0.2 s, then 0.4, 0.8 ... up to 3.2 s, each
+                   wait scaled by a factor in [0.5, 1.5) seeded by the robot id (agent/hello_backoff.h)
     FLEET_SENSORS_<id> -> step(sensors) -> FLEET_COMMAND_<id> on the lane; a re-sent tick gets the
                    same answer without calling step again, an older tick none
     silence        nothing of the run for silence_timeout_s after hearing it, or no world at all
@@ -25,13 +26,40 @@ import time
 from . import auth, commands, messages, sensors
 
 DEFAULT_LCM_URL = "udpm://239.255.76.67:7667?ttl=0"
-HELLO_INTERVAL_S = 0.2
+HELLO_FIRST_INTERVAL_S = 0.2
+HELLO_MAX_INTERVAL_S = 3.2
 POLL_S = 0.05
 EXIT_DONE = 0         # the run ended (STOP)
 EXIT_SILENT = 1       # the world vanished or never came
 EXIT_BAD_COMMAND = 2  # step() returned something the world would reject
 EXIT_REFUSED = 3      # the world refused this agent (another agent drives the robot)
 EXIT_FAILURE = 4      # the LCM bindings or Fleet's message types are missing
+
+
+class HelloBackoff:
+    """When to say hello again: agent/hello_backoff.h's schedule (the same splitmix64 stream per
+    robot id), so a thousand agents started together do not repeat in step. The jitter only moves
+    when a hello goes out; nothing the simulation computes depends on it."""
+
+    _MASK = (1 << 64) - 1
+
+    def __init__(self, robot_id):
+        self._state = 0x48454C4C4F ^ (robot_id & 0xFFFFFFFF)
+        self._base_s = HELLO_FIRST_INTERVAL_S
+
+    def _next_u64(self):
+        self._state = (self._state + 0x9E3779B97F4A7C15) & self._MASK
+        z = self._state
+        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & self._MASK
+        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & self._MASK
+        return z ^ (z >> 31)
+
+    def next_interval_s(self):
+        u = (self._next_u64() >> 11) * (1.0 / 9007199254740992.0)  # [0, 1)
+        base_us = int(round(self._base_s * 1e6))
+        interval_s = int(base_us * (0.5 + u)) / 1e6
+        self._base_s = min(self._base_s * 2, HELLO_MAX_INTERVAL_S)
+        return interval_s
 
 
 def _default_lcm(url):
@@ -68,6 +96,7 @@ class Agent:
         self._last_command = None    # encoded answer to _last_tick
         self._last_heard = None
         self._next_hello = 0.0
+        self._hello_backoff = HelloBackoff(self.robot_id)
         self._secret = auth.load_key_file(auth_key_file) if auth_key_file else None
         # The run's key, once its run id is known (given, or from a signed ANNOUNCE); keyed only.
         self._key = auth.run_key(self._secret, self.run_id) if self._secret and self.run_id else None
@@ -95,7 +124,7 @@ class Agent:
             now = self._clock()
             if not self.welcomed and self.run_id and now >= self._next_hello:
                 self._hello()
-                self._next_hello = now + HELLO_INTERVAL_S
+                self._next_hello = now + self._hello_backoff.next_interval_s()
             if self._last_heard is None and now - start > self.wait_timeout_s:
                 return self._fail(EXIT_SILENT, f"no world answered within {self.wait_timeout_s:.0f}"
                                                f" s on {self.lcm_url}, exiting" + self._auth_note())

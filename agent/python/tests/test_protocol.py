@@ -216,3 +216,22 @@ def test_a_keyed_agent_given_the_run_id_signs_its_first_hellos(bus, types, tmp_p
     key = auth.run_key(bytes.fromhex(SECRET_HEX), "run1")
     hellos = [d for _, c, d in bus.published if c == "FLEET_HELLO"]
     assert hellos and all(auth.verify(key, "FLEET_HELLO", d) is not None for d in hellos)
+
+
+def test_hellos_back_off_on_the_schedule_of_fleet_agent():
+    # The first waits of agent/hello_backoff.cc for robots 0 and 999 (its splitmix64 stream), in us.
+    from fleet_agent.agent import HelloBackoff
+    for robot_id, expected in ((0, [118019, 578154, 473262, 1034929, 1800629, 4752614]),
+                               (999, [295670, 244208, 691806, 2275312, 3242338, 2905357])):
+        backoff = HelloBackoff(robot_id)
+        assert [round(backoff.next_interval_s() * 1e6) for _ in expected] == expected
+
+
+def test_an_unanswered_agent_says_hello_less_and_less_often(bus, types):
+    ctl = types["run_control_t"]
+    agent, _, _ = make_agent(bus, silence_timeout_s=30.0)
+    bus.at(0.1, URL, "FLEET_CONTROL", control(types, ctl.ANNOUNCE))
+    bus.at(20.0, URL, "FLEET_CONTROL", control(types, ctl.STOP))
+    assert agent.run(Recorder()) == EXIT_DONE
+    hellos = bus.sent("FLEET_HELLO", "hello_t")
+    assert 6 <= len(hellos) <= 12, f"{len(hellos)} hellos in 20 s (every 0.2 s would be 100)"
