@@ -199,6 +199,12 @@ class Figures(unittest.TestCase):
         self.assertEqual(len(regressions), 1)
         self.assertIn("success fell 10 points", regressions[0])
         self.assertIn("worse", lines[0])
+        # 9 of 10 against 10 of 10 is within what 10 runs can tell; 2 of 10 is not.
+        self.assertIn("95 % intervals 72-100 % -> 60-98 % (10 -> 10 runs): overlap, within the noise",
+                      lines[0])
+        self.assertIn("within the noise", regressions[0])
+        lines, _ = compare.compare_with_baseline(old, rows([True] * 2 + [False] * 8), 5.0)
+        self.assertIn("95 % intervals 72-100 % -> 6-51 % (10 -> 10 runs): apart", lines[0])
         _, regressions = compare.compare_with_baseline(old, rows([True] * 9 + [False]), 10.0)
         self.assertEqual(regressions, [])
 

@@ -421,16 +421,29 @@ def compare_with_baseline(old_rows, new_rows, fail_drop_pct):
         verdict = ("better" if max(signs) > 0 and min(signs) >= 0 else
                    "worse" if min(signs) < 0 and max(signs) <= 0 else
                    "mixed" if signs and max(signs) > 0 else "same")
+        noise = success_noise(old[key], new[key])
         drop = 100.0 * (old[key]["success_rate"] - new[key]["success_rate"])
         regression = drop > fail_drop_pct + 1e-9
         if regression:
             regressions.append(f"{family}/{controller}: success fell {drop:.0f} points "
-                               f"(more than {fail_drop_pct:g})")
-        lines.append(f"{family:<10} {controller:<8} {verdict:<6} " + ";  ".join(parts))
+                               f"(more than {fail_drop_pct:g}; {noise})")
+        lines.append(f"{family:<10} {controller:<8} {verdict:<6} " + ";  ".join(parts)
+                     + f";  {noise}")
     for key in old:
         if key not in new:
             lines.append(f"{key[0]:<10} {key[1]:<8} only in the baseline")
     return lines, regressions
+
+
+def success_noise(old_cell, new_cell):
+    """Whether a change of success rate is more than the runs can tell: both rates' 95 % Wilson
+    intervals over their runs, and whether they overlap (then the change may be noise)."""
+    old_low, old_high = wilson_interval(old_cell["successes"], old_cell["runs"])
+    low, high = wilson_interval(new_cell["successes"], new_cell["runs"])
+    overlap = low <= old_high + 1e-9 and old_low <= high + 1e-9
+    return (f"95 % intervals {100 * old_low:.0f}-{100 * old_high:.0f} % -> "
+            f"{100 * low:.0f}-{100 * high:.0f} % ({old_cell['runs']} -> {new_cell['runs']} runs): "
+            + ("overlap, within the noise" if overlap else "apart"))
 
 
 def _total_per_min(cell):

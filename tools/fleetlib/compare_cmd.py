@@ -36,7 +36,9 @@ collisions per robot-minute by kind and by fault, stuck robots and timeouts; bes
 column in bold) and DIR/success.png, DIR/collisions.png.
 
 --baseline OLD/results.csv prints, per family and controller, what got better or worse (success,
-SPL, collisions) and exits 1 when a success rate fell by more than --fail-drop points.
+SPL, collisions) with both success rates' 95 % Wilson intervals (overlapping: the runs cannot tell
+the two apart; more seeds can), and exits 1 when a success rate fell by more than --fail-drop
+points.
 
 Suites: standard (the full benchmark), smoke (small enough for the test suite), or a suite file
 (format: docs/scenarios.md, "Benchmark suites"). Seeded scenes run seeds 1..N; a scene marked
