@@ -7,7 +7,8 @@ target_link_libraries(fleet_robot_agent PUBLIC fleet_controller fleet_protocol_t
 fleet_warnings(fleet_robot_agent)
 
 # The agent's LCM loop, a library so test agents can drive it with their own controller.
-add_library(fleet_agent_process STATIC agent_auth.cc agent_process.cc batch_agent_process.cc hello_backoff.cc)
+add_library(fleet_agent_process STATIC agent_auth.cc agent_process.cc batch_agent_process.cc hello_backoff.cc
+            run_link.cc)
 fleet_part_include(fleet_agent_process agent)
 target_link_libraries(fleet_agent_process PUBLIC fleet_robot_agent fleet_controller fleet_protocol fleet_common fleet_lcmtypes)
 fleet_warnings(fleet_agent_process)
