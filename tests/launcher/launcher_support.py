@@ -126,3 +126,15 @@ class LauncherTestCase(unittest.TestCase):
     def sim_url(self):
         argv = self.recorded("sim")
         return argv[argv.index("--lcm-url") + 1]
+
+
+def main_skipping_when(missing, what="not built yet"):
+    """unittest.main for a module whose real cases skip themselves while `missing` (a list of
+    prerequisites) is not empty: its fake-backed cases still run; exit 1 on a failure, else 77
+    (ctest's "skipped") while something is missing, else 0."""
+    program = unittest.main(exit=False)
+    if not program.result.wasSuccessful():
+        sys.exit(1)
+    if missing:
+        print(f"skipped: {what}: " + ", ".join(missing))
+        sys.exit(77)

@@ -18,7 +18,7 @@ import pyenv_support
 
 pyenv_support.require_modules("matplotlib")
 
-from launcher_support import FLEET, ROOT, processes_mentioning  # noqa: E402
+from launcher_support import FLEET, ROOT, main_skipping_when, processes_mentioning  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "tools"))
 from fleetlib import bench, bench_plot  # noqa: E402 (needs the path above)
@@ -289,10 +289,4 @@ class BadInput(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    missing = missing_prerequisites()
-    program = unittest.main(exit=False)
-    if not program.result.wasSuccessful():
-        sys.exit(1)
-    if missing:
-        print("skipped: not built yet: " + ", ".join(missing))
-        sys.exit(77)
+    main_skipping_when(missing_prerequisites())

@@ -21,7 +21,7 @@ import pyenv_support
 
 pyenv_support.require_modules("lcm", "mcap")
 
-from launcher_support import FLEET, ROOT, processes_mentioning  # noqa: E402
+from launcher_support import FLEET, ROOT, main_skipping_when, processes_mentioning  # noqa: E402
 from fleetlib import export_cmd, foxglove_scene as scene  # noqa: E402
 
 BUILD = pyenv_support.BUILD
@@ -261,10 +261,4 @@ class RealExport(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    missing = missing_prerequisites()
-    program = unittest.main(exit=False)
-    if not program.result.wasSuccessful():
-        sys.exit(1)
-    if missing:
-        print("skipped: not built yet: " + ", ".join(missing))
-        sys.exit(77)
+    main_skipping_when(missing_prerequisites())

@@ -17,7 +17,7 @@ import unittest
 import zipfile
 from pathlib import Path
 
-from launcher_support import FLEET, ROOT, processes_mentioning
+from launcher_support import FLEET, ROOT, processes_mentioning, main_skipping_when
 from fleetlib import spy_cmd
 from fleetlib.errors import FleetError
 
@@ -187,10 +187,4 @@ class LiveSpy(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    missing = missing_prerequisites()
-    program = unittest.main(exit=False)
-    if not program.result.wasSuccessful():
-        sys.exit(1)
-    if missing:
-        print("skipped: missing: " + ", ".join(missing))
-        sys.exit(77)
+    main_skipping_when(missing_prerequisites(), "missing")
