@@ -37,7 +37,9 @@ void to_observation(const fleet::robot_sensors_t& msg, Observation& obs) {
   obs.neighbours.resize(msg.neighbours.size());
   for (size_t i = 0; i < msg.neighbours.size(); ++i) {
     const fleet::neighbour_t& n = msg.neighbours[i];
-    obs.neighbours[i] = {n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m};
+    // A kind this build does not know is still a body to keep clear of.
+    const protocol::BodyKind kind = protocol::body_kind_from_wire(n.kind).value_or(protocol::BodyKind::kMoving);
+    obs.neighbours[i] = {n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m, kind};
   }
 }
 

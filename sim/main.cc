@@ -47,6 +47,7 @@ struct Flags {
   std::optional<int> moving;
   std::optional<double> obstacle_speed_mps;
   std::optional<std::string> moving_kind;
+  bool track_moving{false};
   int64_t ticks{600};
   bool inproc{false};
   std::string replay;
@@ -126,6 +127,9 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "every moving obstacle is blind (passes through everything), static_aware or social_force "
                  "(a pedestrian)")
       ->type_name("K")->check(CLI::IsMember({"blind", "static_aware", "social_force"}));
+  app.add_flag("--track-moving", f.track_moving,
+               "the neighbour sensor (on, with the scenario's settings or its defaults) also reports the moving "
+               "obstacles and pedestrians: position, velocity and size, as a tracker on the robot would");
   app.add_option("--ticks", f.ticks, "--bench: ticks to step")->type_name("T")->check(fleet::common::above(0));
   app.add_flag("--inproc", f.inproc,
                "run every robot's agent inside this process (same controllers and commands as fleet-agent; "
@@ -214,6 +218,7 @@ void record_how_it_was_made(const Flags& flags, fleet::sim::ProcessOptions& opti
     args.insert(args.end(), {"--obstacle-speed", fleet::common::exact_text(*flags.obstacle_speed_mps)});
   }
   if (flags.moving_kind) args.insert(args.end(), {"--moving-kind", *flags.moving_kind});
+  if (flags.track_moving) args.push_back("--track-moving");
   for (const std::string& fault : flags.faults) args.insert(args.end(), {"--fault", fault});
 }
 
@@ -272,6 +277,7 @@ int do_main(int argc, char** argv) {
     }
     fleet::sim::set_moving_kind(scenario, kind);
   }
+  if (flags.track_moving) fleet::sim::track_moving(scenario);
   add_faults(flags, scenario);
   if (flags.check) {
     std::printf("robots=%zu moving=%zu max_time_s=%g\n", scenario.robots.size(), scenario.moving.size(),

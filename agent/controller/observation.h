@@ -20,14 +20,16 @@ struct RayReading {
   HitKind hit{HitKind::kNone};
 };
 
-// One robot the neighbour sensor reports, in the robot frame.
+// What the neighbour sensor reports: another robot or (with the scenario's
+// `sensors.neighbours.moving`) a moving obstacle or pedestrian, in the robot frame.
 struct Neighbour {
-  int robot_id{};
+  int robot_id{};     // a robot's id, or a moving obstacle's index
   double rel_x_m{};   // its centre minus ours
   double rel_y_m{};
   double vx_mps{};    // its own velocity over the ground
   double vy_mps{};
   double radius_m{};  // disc around its footprint
+  protocol::BodyKind kind{protocol::BodyKind::kRobot};
 };
 
 struct Observation {

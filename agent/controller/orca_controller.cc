@@ -45,12 +45,13 @@ bool explained_by_neighbour(const Observation& o, const RayReading& ray) {
   return false;
 }
 
-// The rays ORCA leaves to the ray caps: robot hits the neighbour sensor
-// explains are ORCA's, not obstacles.
+// The rays ORCA leaves to the ray caps: robot and moving hits the neighbour
+// sensor explains are ORCA's, not obstacles.
 std::vector<RayReading> obstacle_rays(const Observation& o) {
   std::vector<RayReading> rays = o.rays;
   for (RayReading& ray : rays) {
-    if (ray.hit == HitKind::kRobot && explained_by_neighbour(o, ray)) ray.hit = HitKind::kNone;
+    const bool dynamic = ray.hit == HitKind::kRobot || ray.hit == HitKind::kMoving;
+    if (dynamic && explained_by_neighbour(o, ray)) ray.hit = HitKind::kNone;
   }
   return rays;
 }
@@ -111,7 +112,9 @@ std::vector<OrcaLine> orca_lines(const ControllerParams& p, const Observation& o
   const Eigen::Vector2d own(o.forward_speed_mps, o.lateral_speed_mps);
   for (const Neighbour* n : near) {
     const Eigen::Vector2d other(n->vx_mps, n->vy_mps);
-    const double share = other.norm() < kStillMps ? 1.0 : 0.5;
+    // Moving obstacles and pedestrians do not avoid the robot: it takes all of it.
+    const bool reciprocal = n->kind == protocol::BodyKind::kRobot && other.norm() >= kStillMps;
+    const double share = reciprocal ? 0.5 : 1.0;
     lines.push_back(orca_half_plane(Eigen::Vector2d(n->rel_x_m, n->rel_y_m), own, other,
                                     p.robot_radius_m + n->radius_m + p.orca_safety_margin_m,
                                     p.orca_time_horizon_s, p.control_dt_s, share));

@@ -77,11 +77,12 @@ void ClosedLoop::sense_neighbours(int id, int64_t tick) {
       const RobotPose p = world_.robot_pose(static_cast<int>(j));
       beacons_[j] = {p.position_m, p.yaw_rad, p.velocity_mps};
     }
+    if (spec.moving) world_.tracked_moving(tracked_);
     beacons_tick_ = tick;
   }
   const Eigen::Vector3d& half = scenario_.robot_body.half_extents_m;
   auto& readings = neighbours_[static_cast<size_t>(id)];
-  readings = neighbours_within(beacons_, id, spec.radius_m, std::hypot(half.x(), half.y()));
+  readings = neighbours_within(beacons_, id, spec.radius_m, std::hypot(half.x(), half.y()), tracked_);
   neighbour_noise_[static_cast<size_t>(id)].apply(readings);
 }
 

@@ -72,6 +72,7 @@ class ClosedLoop {
   std::vector<std::vector<NeighbourReading>> neighbours_;
   std::vector<int64_t> sensed_tick_;
   std::vector<BeaconState> beacons_;
+  std::vector<TrackedBody> tracked_;  // moving obstacles for the tracker, with beacons_
   int64_t beacons_tick_{-1};
   std::vector<std::pair<int, double>> pedestrian_gaps_;  // scratch
   std::vector<std::vector<RayHit>> all_hits_;            // sense_all's, reused

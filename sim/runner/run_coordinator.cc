@@ -28,6 +28,7 @@ void fill_neighbours(const std::vector<NeighbourReading>& readings, std::vector<
   for (size_t i = 0; i < readings.size(); ++i) {
     const NeighbourReading& r = readings[i];
     out[i].robot_id = r.robot_id;
+    out[i].kind = protocol::to_wire(r.kind);
     out[i].rel_x_m = static_cast<float>(r.rel_position_m.x());
     out[i].rel_y_m = static_cast<float>(r.rel_position_m.y());
     out[i].vx_mps = static_cast<float>(r.velocity_mps.x());

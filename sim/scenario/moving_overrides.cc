@@ -72,4 +72,9 @@ void set_moving_kind(Scenario& scenario, MovingKind kind) {
   }
 }
 
+void track_moving(Scenario& scenario) {
+  scenario.sensors.neighbours.enabled = true;
+  scenario.sensors.neighbours.moving = true;
+}
+
 }  // namespace fleet::sim

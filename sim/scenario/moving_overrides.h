@@ -27,4 +27,8 @@ enum class MovingKind { kBlind, kStaticAware, kSocialForce };
 bool parse_moving_kind(const std::string& text, MovingKind* kind);
 void set_moving_kind(Scenario& scenario, MovingKind kind);
 
+// The neighbour sensor on (with the scenario's settings, else its defaults)
+// and reporting the moving obstacles too (fleet-sim --track-moving).
+void track_moving(Scenario& scenario);
+
 }  // namespace fleet::sim

@@ -86,6 +86,9 @@ struct NeighbourSensorSpec {
   double position_noise_sigma_m{0.0};  // Gaussian, per axis
   double velocity_noise_sigma_mps{0.0};
   double dropout_prob{0.0};            // probability one neighbour is missing from one reading
+  // Also report the moving obstacles and pedestrians within radius_m (what a
+  // tracker on the robot would give: position, velocity, footprint disc).
+  bool moving{false};
 };
 
 struct SensorSpec {

@@ -245,10 +245,11 @@ void Parser::parse_sensors(const Field& field) {
 void Parser::parse_neighbours(const Field& field) {
   const MapFields map(reader_, field,
                       {"radius_m", "position_noise_sigma_m", "velocity_noise_sigma_mps",
-                       "dropout_prob"});
+                       "dropout_prob", "moving"});
   NeighbourSensorSpec& n = scenario_.sensors.neighbours;
   n.enabled = true;
   if (auto f = map.get("radius_m")) n.radius_m = reader_.positive(*f);
+  if (auto f = map.get("moving")) n.moving = reader_.boolean(*f);
   if (auto f = map.get("position_noise_sigma_m")) n.position_noise_sigma_m = reader_.non_negative(*f);
   if (auto f = map.get("velocity_noise_sigma_mps"))
     n.velocity_noise_sigma_mps = reader_.non_negative(*f);

@@ -14,6 +14,12 @@ constexpr uint64_t kNeighbourSalt = 3ULL << 32;
 
 std::vector<NeighbourReading> neighbours_within(const std::vector<BeaconState>& robots, int self,
                                                 double radius_m, double body_radius_m) {
+  return neighbours_within(robots, self, radius_m, body_radius_m, {});
+}
+
+std::vector<NeighbourReading> neighbours_within(const std::vector<BeaconState>& robots, int self,
+                                                double radius_m, double body_radius_m,
+                                                const std::vector<TrackedBody>& moving) {
   std::vector<NeighbourReading> out;
   const BeaconState& me = robots[static_cast<size_t>(self)];
   const double c = std::cos(me.yaw_rad);
@@ -25,13 +31,22 @@ std::vector<NeighbourReading> neighbours_within(const std::vector<BeaconState>& 
     if (static_cast<int>(j) == self) continue;
     const Eigen::Vector2d d = robots[j].position_m - me.position_m;
     if (d.norm() > radius_m) continue;
-    out.push_back({static_cast<int>(j), to_robot_frame(d), to_robot_frame(robots[j].velocity_mps),
-                   body_radius_m});
+    out.push_back({static_cast<int>(j), to_robot_frame(d), to_robot_frame(robots[j].velocity_mps), body_radius_m,
+                   protocol::BodyKind::kRobot});
+  }
+  for (size_t j = 0; j < moving.size(); ++j) {
+    const Eigen::Vector2d d = moving[j].position_m - me.position_m;
+    if (d.norm() > radius_m) continue;
+    out.push_back({static_cast<int>(j), to_robot_frame(d), to_robot_frame(moving[j].velocity_mps), moving[j].radius_m,
+                   moving[j].kind});
   }
   std::sort(out.begin(), out.end(), [](const NeighbourReading& a, const NeighbourReading& b) {
     const double da = a.rel_position_m.squaredNorm();
     const double db = b.rel_position_m.squaredNorm();
-    return da != db ? da < db : a.robot_id < b.robot_id;
+    if (da != db) return da < db;
+    const bool ra = a.kind == protocol::BodyKind::kRobot;
+    const bool rb = b.kind == protocol::BodyKind::kRobot;
+    return ra != rb ? ra : a.robot_id < b.robot_id;
   });
   return out;
 }

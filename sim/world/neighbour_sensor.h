@@ -1,4 +1,5 @@
-// The neighbour sensor: what a radio beacon on every robot tells the others.
+// The neighbour sensor: what a radio beacon on every robot tells the others,
+// and, with `moving`, what a tracker tells of the moving obstacles.
 // Pure: robot states in, readings out; noise and dropout from the receiving
 // robot's own seeded stream (separate from its ray noise), so lockstep runs
 // stay identical and enabling the sensor does not change the rays.
@@ -9,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "protocol/wire_enums.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/seeded_random.h"
 
@@ -21,12 +23,21 @@ struct BeaconState {
   Eigen::Vector2d velocity_mps{Eigen::Vector2d::Zero()};
 };
 
+// One moving obstacle or pedestrian as the tracker sees it: world frame.
+struct TrackedBody {
+  protocol::BodyKind kind{protocol::BodyKind::kMoving};  // kMoving or kPedestrian
+  Eigen::Vector2d position_m{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d velocity_mps{Eigen::Vector2d::Zero()};
+  double radius_m{};  // centre to the farthest point of its footprint
+};
+
 // One reported neighbour, in the receiving robot's frame (REP-103: x forward, y left).
 struct NeighbourReading {
-  int robot_id{};
+  int robot_id{};  // robot id; a moving obstacle's index for the other kinds
   Eigen::Vector2d rel_position_m{Eigen::Vector2d::Zero()};  // its centre minus ours
   Eigen::Vector2d velocity_mps{Eigen::Vector2d::Zero()};    // its own velocity over the ground
   double radius_m{};
+  protocol::BodyKind kind{protocol::BodyKind::kRobot};
 };
 
 // Every robot other than `self` whose centre lies within radius_m of self's
@@ -35,6 +46,13 @@ struct NeighbourReading {
 // (the body grid could narrow it if fleets grow).
 std::vector<NeighbourReading> neighbours_within(const std::vector<BeaconState>& robots, int self,
                                                 double radius_m, double body_radius_m);
+
+// Every robot other than `self` and every tracked body whose centre lies
+// within radius_m of self's centre (inclusive), nearest first (ties: robots
+// before moving bodies, then by id), without noise.
+std::vector<NeighbourReading> neighbours_within(const std::vector<BeaconState>& robots, int self,
+                                                double radius_m, double body_radius_m,
+                                                const std::vector<TrackedBody>& moving);
 
 // Noise and dropout of one robot's neighbour readings.
 class NeighbourNoise {

@@ -614,6 +614,18 @@ Eigen::Vector2d World::moving_velocity_mps(int moving_index) const {
   return m.pedestrian ? m.walker.velocity_mps : m.path.velocity_mps();
 }
 
+void World::tracked_moving(std::vector<TrackedBody>& out) const {
+  out.clear();
+  for (size_t i = 0; i < moving_.size(); ++i) {
+    const Moving& m = moving_[i];
+    const dReal* p = dBodyGetPosition(m.body);
+    out.push_back({m.pedestrian ? protocol::BodyKind::kPedestrian : protocol::BodyKind::kMoving,
+                   {p[0], p[1]},
+                   moving_velocity_mps(static_cast<int>(i)),
+                   m.pedestrian ? m.walker.radius_m : m.half_extents_m.head<2>().norm()});
+  }
+}
+
 void World::pedestrians_near(int robot_id, double within_m, std::vector<std::pair<int, double>>& out) const {
   out.clear();
   if (!has_pedestrians_) return;

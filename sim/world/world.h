@@ -33,6 +33,7 @@
 #include "sim/world/body_grid.h"
 #include "sim/world/contact_tracker.h"
 #include "sim/world/moving_path.h"
+#include "sim/world/neighbour_sensor.h"
 #include "sim/scenario/static_clearance.h"
 #include "sim/geometry/planar_geometry.h"
 
@@ -125,6 +126,9 @@ class World {
   bool has_pedestrians() const { return has_pedestrians_; }
   bool is_pedestrian(int moving_index) const;
   Eigen::Vector2d moving_velocity_mps(int moving_index) const;
+  // Every moving obstacle and pedestrian as the neighbour sensor's tracker
+  // reports it (world frame), in index order.
+  void tracked_moving(std::vector<TrackedBody>& out) const;
   // (moving index, gap) of the pedestrians whose body lies within `within_m`
   // of the robot's hull (gap 0 when touching), in index order.
   void pedestrians_near(int robot_id, double within_m, std::vector<std::pair<int, double>>& out) const;

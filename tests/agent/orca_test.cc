@@ -171,6 +171,39 @@ TEST(OrcaController, HeadOnNeighbourMakesItVeerRight) {
   EXPECT_TRUE(admits(controller.lines()[0], controller.chosen_velocity(), 1e-9));
 }
 
+TEST(OrcaController, AMovingObstacleIsAvoidedAloneARobotHalfway) {
+  // The same head-on geometry: a robot shares the avoidance, a tracked moving
+  // obstacle or pedestrian does not avoid, so this robot takes all of it.
+  const ControllerParams params;
+  const auto line_for = [&](protocol::BodyKind kind) {
+    OrcaController controller(params);
+    Observation o = moving_ahead(1.5);
+    o.neighbours.push_back({1, 5.0, 0.5, -1.5, 0.0, params.robot_radius_m, kind});
+    controller.step(o);
+    EXPECT_EQ(controller.lines().size(), 1u);
+    return controller.lines().at(0);
+  };
+  const Vector2d own(1.5, 0.0);
+  const Vector2d half = line_for(protocol::BodyKind::kRobot).point - own;
+  EXPECT_GT(half.norm(), 0.0);
+  EXPECT_LT((line_for(protocol::BodyKind::kMoving).point - own - 2.0 * half).norm(), 1e-9);
+  EXPECT_LT((line_for(protocol::BodyKind::kPedestrian).point - own - 2.0 * half).norm(), 1e-9);
+}
+
+TEST(OrcaController, AMovingHitTheTrackerExplainsIsNoRayCap) {
+  const ControllerParams params;
+  OrcaController controller(params);
+  Observation o = moving_ahead(1.0);
+  hit(o, kFront, 4.0, HitKind::kMoving);
+  controller.step(o);
+  EXPECT_EQ(controller.lines().size(), 1u) << "without the tracker the hit caps the speed";
+  o.neighbours.push_back({0, 4.5, 0.0, 0.0, 1.0, 0.85, protocol::BodyKind::kMoving});
+  OrcaController tracked(params);
+  tracked.step(o);
+  ASSERT_EQ(tracked.lines().size(), 1u) << "the tracker's half-plane instead of the cap";
+  EXPECT_GT((tracked.lines()[0].point - controller.lines()[0].point).norm(), 1e-3);
+}
+
 TEST(OrcaController, NeighboursBeyondItsRadiusOrCountAreIgnored) {
   ControllerParams params;
   params.orca_neighbour_range_m = 10.0;

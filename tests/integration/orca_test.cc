@@ -1,8 +1,10 @@
 // The orca controller and the neighbour sensor through the real processes:
 // fleet-sim sends the neighbours in robot_sensors_t, fleet-agent runs ORCA.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include <fleet/body_t.hpp>
 #include <fleet/robot_sensors_t.hpp>
 #include <gtest/gtest.h>
 
@@ -100,6 +102,55 @@ TEST(NeighbourSensor, WithoutTheKeyNoNeighboursAreSent) {
   const auto sensors = log::read_channel<fleet::robot_sensors_t>(run.log_path(), "FLEET_SENSORS_1");
   ASSERT_GT(sensors.size(), 100u);
   for (const auto& msg : sensors) ASSERT_EQ(msg.num_neighbours, 0);
+}
+
+TEST(NeighbourSensor, WithTrackMovingTheMessageCarriesTheMovingObstacles) {
+  RunSpec spec = orca_spec("lane_crossers", 1);
+  spec.sim_args.insert(spec.sim_args.end(), {"--track-moving", "--max-time", "5"});
+  FleetRun run("tracked_messages", spec);
+  run.start();
+  ASSERT_EQ(run.finish(), 0);
+  const auto sensors = log::read_channel<fleet::robot_sensors_t>(run.log_path(), "FLEET_SENSORS_0");
+  ASSERT_GT(sensors.size(), 100u);
+  size_t most = 0;
+  for (const auto& msg : sensors) {
+    ASSERT_EQ(msg.num_neighbours, static_cast<int32_t>(msg.neighbours.size()));
+    most = std::max(most, msg.neighbours.size());
+    double last_m = 0.0;
+    for (const fleet::neighbour_t& n : msg.neighbours) {
+      EXPECT_EQ(static_cast<int>(n.kind), static_cast<int>(fleet::body_t::KIND_MOVING));
+      EXPECT_NEAR(n.radius_m, std::hypot(0.6, 0.6), 1e-5);
+      const double m = std::hypot(n.rel_x_m, n.rel_y_m);
+      EXPECT_LE(m, 15.0 + 1e-3);
+      EXPECT_GE(m, last_m) << "nearest first";
+      last_m = m;
+    }
+  }
+  EXPECT_GE(most, 2u) << "the second crosser comes within range as the robot drives on";
+  // At the start only obstacle 0 is within the default 15 m: it starts at
+  // (-4, -8) going to (-4, 8) at 1 m/s; the robot at (-14, 0) faces +x.
+  const auto& first = sensors.front();
+  ASSERT_EQ(first.num_neighbours, 1);
+  EXPECT_EQ(first.neighbours[0].robot_id, 0);
+  EXPECT_NEAR(first.neighbours[0].rel_x_m, 10.0, 0.1);
+  // A second later it walks at its 1 m/s (world +y is the robot's left).
+  const auto& later = sensors.at(60);
+  ASSERT_GE(later.num_neighbours, 1);
+  EXPECT_EQ(later.neighbours[0].robot_id, 0);
+  EXPECT_NEAR(later.neighbours[0].vy_mps, 1.0, 0.05);
+}
+
+TEST(NeighbourSensor, OrcaWithTheTrackerCrossesTheLanesUntouched) {
+  // The scene is a real test: on its rays alone orca touches the crossers (2 contacts).
+  RunSpec spec = orca_spec("lane_crossers", 1);
+  spec.sim_args.push_back("--track-moving");
+  FleetRun run("orca_tracked_crossers", spec);
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  const auto summary = run.summary();
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  EXPECT_EQ(summary["robots"][0]["collisions"]["moving"], 0) << summary.dump(2);
+  EXPECT_EQ(summary["robots"][0]["collisions"]["static"], 0) << summary.dump(2);
 }
 
 TEST(NeighbourSensor, NoisyNeighboursKeepLockstepRunsIdentical) {

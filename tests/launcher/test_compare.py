@@ -30,7 +30,7 @@ if not (importlib.util.find_spec("yaml") and importlib.util.find_spec("matplotli
 
 sys.path.insert(0, str(HERE))
 from launcher_support import FLEET, processes_mentioning  # noqa: E402
-from fleetlib import compare, suite  # noqa: E402
+from fleetlib import compare, compare_cmd, suite  # noqa: E402
 
 SUITE = """\
 name: tiny
@@ -63,7 +63,7 @@ def summary(outcome, robots, sim_time_s=60.0):
 
 
 def entry(family="f", label="s", seeded=True):
-    return suite.SceneEntry(family, label, label, seeded, None, None, None, None, 1)
+    return suite.SceneEntry(family, label, label, seeded, None, None, None, None, False, 1)
 
 
 class SuiteFormat(unittest.TestCase):
@@ -81,6 +81,19 @@ class SuiteFormat(unittest.TestCase):
         self.assertEqual((crowd.label, crowd.scene, crowd.moving, crowd.max_time_s),
                          ("crowd_10", "crowd", 10, 60.0))
         self.assertEqual(crowd.line, 10)
+
+    def test_track_moving_turns_the_tracker_on_for_that_scene(self):
+        parsed = suite.parse_suite(
+            "families:\n  - name: m\n    scenes:\n"
+            "      - {scene: crowd, label: t, track_moving: true}\n      - crowd\n", "s.yaml")
+        tracked, plain = parsed.families[0].scenes
+        self.assertTrue(tracked.track_moving)
+        self.assertFalse(plain.track_moving)
+        self.assertIn("--track-moving", compare_cmd.scene_overrides(tracked))
+        self.assertNotIn("--track-moving", compare_cmd.scene_overrides(plain))
+        with self.assertRaisesRegex(suite.SuiteError, r"track_moving: expected true or false$"):
+            suite.parse_suite("families:\n  - name: m\n    scenes:\n"
+                              "      - {scene: crowd, track_moving: 1}\n", "s.yaml")
 
     def test_errors_name_file_line_and_field(self):
         cases = [
@@ -111,7 +124,7 @@ class SuiteFormat(unittest.TestCase):
                     suite.parse_suite(text, "s.yaml")
 
     def test_built_in_suites_parse_and_name_existing_scenes(self):
-        for name in ("standard", "smoke"):
+        for name in ("standard", "smoke", "tracked"):
             parsed = suite.load_suite(ROOT / "scenarios" / "suites" / f"{name}.yaml")
             for family in parsed.families:
                 for scene in family.scenes:

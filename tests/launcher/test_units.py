@@ -164,6 +164,16 @@ class CheckOutput(unittest.TestCase):
                              "u_shape-20260102-030405-2")
 
 
+class ScenarioOverrides(unittest.TestCase):
+
+    def test_run_flags_reach_the_world_as_its_own(self):
+        from fleetlib import cli
+        args = cli.make_run_parser().parse_args(["crowd", "--moving", "5", "--track-moving"])
+        self.assertEqual(run_cmd.scenario_overrides(args), ["--moving", "5", "--track-moving"])
+        plain = cli.make_run_parser().parse_args(["crowd"])
+        self.assertEqual(run_cmd.scenario_overrides(plain), [])
+
+
 class Setup(unittest.TestCase):
 
     def test_missing_packages_from_one_dpkg_query(self):

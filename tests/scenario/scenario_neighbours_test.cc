@@ -45,6 +45,7 @@ TEST(ScenarioNeighbours, AnEmptyMappingEnablesTheDefaults) {
     EXPECT_DOUBLE_EQ(n.position_noise_sigma_m, 0.0);
     EXPECT_DOUBLE_EQ(n.velocity_noise_sigma_mps, 0.0);
     EXPECT_DOUBLE_EQ(n.dropout_prob, 0.0);
+    EXPECT_FALSE(n.moving);  // robots only unless asked
   }
 }
 
@@ -55,7 +56,8 @@ TEST(ScenarioNeighbours, ReadsEveryKey) {
                                         "    radius_m: 8\n"
                                         "    position_noise_sigma_m: 0.1\n"
                                         "    velocity_noise_sigma_mps: 0.05\n"
-                                        "    dropout_prob: 0.2\n",
+                                        "    dropout_prob: 0.2\n"
+                                        "    moving: true\n",
                                     "a.yaml");
   const NeighbourSensorSpec& n = s.sensors.neighbours;
   EXPECT_TRUE(n.enabled);
@@ -63,6 +65,7 @@ TEST(ScenarioNeighbours, ReadsEveryKey) {
   EXPECT_DOUBLE_EQ(n.position_noise_sigma_m, 0.1);
   EXPECT_DOUBLE_EQ(n.velocity_noise_sigma_mps, 0.05);
   EXPECT_DOUBLE_EQ(n.dropout_prob, 0.2);
+  EXPECT_TRUE(n.moving);
   EXPECT_EQ(s.sensors.rays.size(), 7u);  // the rays keep their defaults
 }
 
@@ -75,6 +78,7 @@ TEST(ScenarioNeighbours, BadValuesNameTheirLine) {
   expect_error(head + "    velocity_noise_sigma_mps: -1\n", 5,
                "sensors.neighbours.velocity_noise_sigma_mps", ">= 0");
   expect_error(head + "    dropout_prob: 1.5\n", 5, "sensors.neighbours.dropout_prob", "[0, 1]");
+  expect_error(head + "    moving: often\n", 5, "sensors.neighbours.moving", "true or false");
   expect_error(head + "    range_m: 5\n", 5, "sensors.neighbours.range_m",
                "unknown key 'range_m' (allowed: radius_m, position_noise_sigma_m");
   expect_error(kRobots + "sensors:\n  neighbours: 15\n", 4, "sensors.neighbours", "mapping");

@@ -43,6 +43,30 @@ TEST(NeighbourSensor, ReportsPositionAndVelocityInTheReceiversFrame) {
   EXPECT_NEAR(seen[1].velocity_mps.y(), 0.0, 1e-12);
 }
 
+TEST(NeighbourSensor, TrackedMovingBodiesComeWithTheirKindAndSize) {
+  // The receiver at the origin faces +x; a box obstacle ahead, a pedestrian
+  // behind, a box out of range, and a robot as far as the box.
+  const std::vector<BeaconState> robots{at(0, 0), at(0, 4)};
+  const std::vector<TrackedBody> moving{{protocol::BodyKind::kMoving, {4, 0}, {0, -1}, 0.85},
+                                        {protocol::BodyKind::kPedestrian, {-2, 0}, {0.5, 0}, 0.3},
+                                        {protocol::BodyKind::kMoving, {20, 0}, {0, 0}, 0.85}};
+  const auto seen = neighbours_within(robots, 0, 10.0, 1.4, moving);
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[0].kind, protocol::BodyKind::kPedestrian);  // nearest first
+  EXPECT_EQ(seen[0].robot_id, 1);                           // its index among the moving obstacles
+  EXPECT_DOUBLE_EQ(seen[0].radius_m, 0.3);
+  EXPECT_EQ(seen[0].velocity_mps, Eigen::Vector2d(0.5, 0.0));
+  // The robot and the box are both 4 m away: the robot first.
+  EXPECT_EQ(seen[1].kind, protocol::BodyKind::kRobot);
+  EXPECT_EQ(seen[1].robot_id, 1);
+  EXPECT_EQ(seen[2].kind, protocol::BodyKind::kMoving);
+  EXPECT_EQ(seen[2].robot_id, 0);
+  EXPECT_EQ(seen[2].rel_position_m, Eigen::Vector2d(4.0, 0.0));
+  EXPECT_DOUBLE_EQ(seen[2].radius_m, 0.85);
+  // Without tracked bodies the robots alone, as before.
+  EXPECT_EQ(neighbours_within(robots, 0, 10.0, 1.4).size(), 1u);
+}
+
 std::vector<NeighbourReading> one_reading() {
   return {NeighbourReading{3, Eigen::Vector2d(4.0, -2.0), Eigen::Vector2d(1.0, 0.5), 1.4}};
 }

@@ -163,6 +163,8 @@ def scene_overrides(entry):
         argv += ["--obstacle-speed", f"{entry.obstacle_speed_mps:g}"]
     if entry.max_time_s is not None:
         argv += ["--max-time", f"{entry.max_time_s:g}"]
+    if entry.track_moving:
+        argv += ["--track-moving"]
     return argv
 
 

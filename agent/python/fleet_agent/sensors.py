@@ -48,12 +48,15 @@ class Rays(tuple):
 
 @dataclass(frozen=True)
 class Neighbour:
-    robot_id: int
+    """A robot the neighbour sensor reports, or with the scenario's
+    `sensors.neighbours.moving` a moving obstacle or pedestrian (kind)."""
+    robot_id: int       # the robot's id; for the other kinds the obstacle's index
     x_m: float          # its centre relative to this robot, in this robot's frame
     y_m: float
     vx_mps: float       # its velocity over the ground, in this robot's frame
     vy_mps: float
     radius_m: float
+    kind: int = 3       # body_t.KIND_ROBOT (3), KIND_MOVING (2) or KIND_PEDESTRIAN (4)
 
 
 @dataclass(frozen=True)
@@ -106,7 +109,7 @@ def from_message(msg):
     names = ray_names([r.angle_rad for r in msg.rays])
     rays = Rays(Ray(name, r.angle_rad, r.max_range_m, r.range_m, r.hit_kind)
                 for name, r in zip(names, msg.rays))
-    neighbours = [Neighbour(n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m)
+    neighbours = [Neighbour(n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m, n.kind)
                   for n in msg.neighbours]
     return Sensors(msg.tick, msg.sim_time_s, msg.robot_id, msg.x_m, msg.y_m, msg.yaw_rad,
                    msg.vx_mps, msg.vy_mps, msg.yaw_rate_radps, (msg.goal_x_m, msg.goal_y_m), rays,

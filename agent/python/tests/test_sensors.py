@@ -61,12 +61,13 @@ def test_neighbours_and_physics(types):
     msg = sensors_msg(types)
     n = __import__("fleet.neighbour_t", fromlist=["neighbour_t"]).neighbour_t()
     n.robot_id, n.rel_x_m, n.rel_y_m, n.vx_mps, n.vy_mps, n.radius_m = 3, 1.5, -2.0, 0.5, 0.0, 1.25
+    n.kind = 2  # a tracked moving obstacle
     msg.neighbours.append(n)
     msg.num_neighbours = 1
     s = from_message(types["robot_sensors_t"].decode(msg.encode()))
     assert len(s.neighbours) == 1
     first = s.neighbours[0]
-    assert (first.robot_id, first.x_m, first.radius_m) == (3, 1.5, 1.25)
+    assert (first.robot_id, first.x_m, first.radius_m, first.kind) == (3, 1.5, 1.25, 2)
     physics = types["run_control_t"]().physics
     physics.mass_kg, physics.control_dt_s = 10.0, 1.0 / 60.0
     assert physics_from_message(physics).mass_kg == 10.0
