@@ -4,6 +4,7 @@ add_library(fleet_controller STATIC
   control_math.cc
   controller.cc
   controller_params.cc
+  speed_profile.cc
   dwa_controller.cc
   fleet_controller.cc
   goal_geometry.cc

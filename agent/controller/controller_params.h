@@ -83,6 +83,14 @@ struct ControllerParams {
   double wait_hold_s{0.5};           // keep waiting this long after the last sighting
   double side_hold_s{1.5};           // keep leaving the lane this long after the last sighting
   double moving_wait_max_s{8.0};     // after waiting this long, moving hits count as obstacles
+  // Fleet, with the neighbour sensor's tracked moving bodies: a speed profile
+  // that keeps clear of their tracks instead of the rays' moving-obstacle
+  // layer (off: on the crowd it touched less and arrived less, docs/controller.md).
+  bool track_moving{false};
+  double track_horizon_s{4.0};       // how far ahead their tracks are followed
+  double track_margin_m{0.3};        // kept between the hull and a tracked body's disc
+  double track_reverse_mps{0.5};     // fastest reverse the profile may take
+  double track_turn_gap_m{0.8};      // no turning with a tracked body this near the hull
   // Fleet: a map of the static hits seen so far and a shortest way on it (obstacle_map.h).
   bool plan{true};                   // plan ways on the map; 0: the reactive fleet controller alone
   double plan_cell_m{0.3};           // map cell size

@@ -7,6 +7,7 @@
 
 #include "agent/controller/way_arcs.h"
 #include "agent/controller/control_math.h"
+#include "agent/controller/speed_profile.h"
 #include "agent/controller/goal_geometry.h"
 #include "agent/controller/grid_path.h"
 #include "agent/controller/ray_activation.h"
@@ -603,8 +604,48 @@ std::optional<Command> FleetController::follow_way(const Observation& o, const O
   return command;
 }
 
+void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, Command& command) {
+  const ControllerParams& p = params_;
+  std::vector<TrackedDisc> bodies;
+  for (const Neighbour& n : o.neighbours) {
+    if (n.kind == protocol::BodyKind::kRobot) continue;
+    bodies.push_back({{n.rel_x_m, n.rel_y_m}, {n.vx_mps, n.vy_mps}, n.radius_m});
+  }
+  if (bodies.empty()) return;
+  // The speed the command's force holds once settled (speed_force_n inverted).
+  const double wanted_mps = (command.forward_force_n / p.mass_kg + p.speed_gain * o.forward_speed_mps) /
+                            (command.linear_damping + p.speed_gain);
+  SpeedProfileQuery query;
+  query.half_extent_m = p.robot_half_extent_m;
+  query.margin_m = p.track_margin_m;
+  query.horizon_s = p.track_horizon_s;
+  query.speed_mps = o.forward_speed_mps;
+  query.min_speed_mps = -p.track_reverse_mps;
+  // Faster than the rules want only to clear a lane: heading for the aim,
+  // nothing static close ahead.
+  const bool may_dash = (mask & kLevel1Mask) == 0 && std::abs(heading_error_rad(o)) < p.drive_cone_deg * kDegToRad;
+  query.max_speed_mps = may_dash ? p.v_max_mps : std::max(0.0, wanted_mps);
+  const SpeedProfile profile = plan_speed_profile(query, bodies);
+  // A turn swings the corners sideways: none with a tracked body beside the hull.
+  for (const TrackedDisc& b : bodies) {
+    const double dx = std::max(0.0, std::abs(b.position_m.x()) - p.robot_half_extent_m);
+    const double dy = std::max(0.0, std::abs(b.position_m.y()) - p.robot_half_extent_m);
+    if (std::hypot(dx, dy) - b.radius_m < p.track_turn_gap_m) {
+      command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
+      break;
+    }
+  }
+  if (std::abs(profile.speed_mps - wanted_mps) < 1e-3 * p.v_max_mps) return;
+  command.linear_damping = p.damping_goal;
+  command.forward_force_n = speed_force_n(profile.speed_mps, o.forward_speed_mps, p.damping_goal, p);
+  // Slowed or stopped for traffic: not stuck (the progress rules read this next tick).
+  if (std::abs(profile.speed_mps) < std::abs(wanted_mps)) moving_action_ = MovingAction::kWait;
+}
+
 Command FleetController::step(const Observation& o) {
   check_observation(o);
+  for (const Neighbour& n : o.neighbours) tracks_seen_ = tracks_seen_ || n.kind != protocol::BodyKind::kRobot;
+  const bool tracked = params_.moving_avoid && params_.track_moving && tracks_seen_;
   tracker_.update(o);
   memory_.update(o);
   // Static hits behind the goal do not count: the goal may touch a face.
@@ -647,8 +688,9 @@ Command FleetController::step(const Observation& o) {
       maybe_stop_following(o, distance_m, mask);
     }
     const bool dynamic_close = (dynamic & kLevel1Mask) != 0;
+    if (tracked) moving_action_ = MovingAction::kNone;
     const std::optional<Command> yielded =
-        params_.moving_avoid ? respond_to_moving(aim, mask) : std::nullopt;
+        params_.moving_avoid && !tracked ? respond_to_moving(aim, mask) : std::nullopt;
     if (yielded) {
       command = *yielded;
     } else if (const std::optional<Command> arc = on_way_ ? follow_way(o, aim, rays, dynamic) : std::nullopt) {
@@ -673,7 +715,17 @@ Command FleetController::step(const Observation& o) {
       apply_turn_guard(tight, arc_points_, o.yaw_rate_radps, o.forward_speed_mps, command);
     }
   }
-  apply_very_close(params_, o.rays, command);
+  if (tracked && distance_m > params_.goal_tolerance_m) {
+    keep_clear_of_tracks(aim, mask, command);
+    // The tracker tells where the moving bodies go: the profile's, not Very-Close's.
+    std::vector<RayReading> unmoving = o.rays;
+    for (RayReading& ray : unmoving) {
+      if (ray.hit == HitKind::kMoving) ray.hit = HitKind::kNone;
+    }
+    apply_very_close(params_, unmoving, command);
+  } else {
+    apply_very_close(params_, o.rays, command);
+  }
   clamp_command(params_, command);
   command.active_rays_mask = mask;
   return command;

@@ -67,6 +67,9 @@ class FleetController : public Controller {
   void reset_progress(double distance_m);
   MovingAction assess_moving(const Observation& observation) const;
   std::optional<Command> respond_to_moving(const Observation& observation, uint32_t mask);
+  // With tracked moving bodies: the command's speed changed to the first of a
+  // profile along the heading that keeps clear of them (speed_profile.h).
+  void keep_clear_of_tracks(const Observation& observation, uint32_t mask, Command& command);
   // Updates the map and the way; true when the robot follows a way (guided_ then
   // holds the observation with the way's point as its goal).
   bool update_way(const Observation& observation);
@@ -102,6 +105,7 @@ class FleetController : public Controller {
   int64_t wait_hold_left_{0};    // keep waiting this many more ticks
   int64_t behind_ticks_left_{0};  // a moving obstacle may be behind for this many ticks
   int64_t wait_ticks_{0};  // consecutive ticks spent waiting for moving obstacles
+  bool tracks_seen_{false};  // the neighbour sensor has reported a moving body: its tracks decide
   // The way (plan_*): the map, the way's cell centres, where the robot is on it.
   std::unique_ptr<ObstacleMap> map_;
   std::vector<Eigen::Vector2d> path_;

@@ -16,6 +16,7 @@ fleet_add_test(agent_navigation_test SOURCES navigation_test.cc LIBS agent_test_
 fleet_add_test(agent_goal_geometry_test SOURCES goal_geometry_test.cc LIBS agent_test_support)
 fleet_add_test(agent_moving_test SOURCES moving_test.cc LIBS agent_test_support)
 fleet_add_test(agent_orca_test SOURCES orca_test.cc LIBS agent_test_support)
+fleet_add_test(agent_speed_profile_test SOURCES speed_profile_test.cc LIBS fleet_controller)
 fleet_add_test(agent_bug2_test SOURCES bug2_test.cc LIBS agent_test_support)
 fleet_add_test(agent_dwa_test SOURCES dwa_test.cc LIBS agent_test_support)
 fleet_add_test(agent_way_test SOURCES way_test.cc LIBS agent_test_support)

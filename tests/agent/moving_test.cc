@@ -118,6 +118,35 @@ TEST_F(AgentMovingLayerTest, StopsWaitingForSomethingThatStaysInTheWay) {
   EXPECT_NE(c.behavior, Behavior::kStop) << "treated as an obstacle (Table 3.1)";
 }
 
+TEST(AgentTrackedMovingTest, WithTrackMovingItWaitsForABodyTheTrackerSeesComing) {
+  // Driving at 1.5 m/s; a body 4 m to the left of the way 6 m ahead, coming at 1 m/s:
+  // no ray sees it yet. With the tracker's tracks the speed profile brakes for it.
+  ControllerParams params = testing::reactive_fleet_params();
+  params.track_moving = true;
+  FleetController tracked(params);
+  FleetController rays_only(testing::reactive_fleet_params());
+  Observation o = clear_observation();
+  o.forward_speed_mps = 1.5;
+  Neighbour body;
+  body.robot_id = 0;
+  body.kind = protocol::BodyKind::kMoving;
+  body.rel_x_m = 6.0;
+  body.rel_y_m = 4.0;
+  body.vy_mps = -1.0;
+  body.radius_m = 0.85;
+  o.neighbours.push_back(body);
+  const Command braked = tracked.step(o);
+  const Command driven = rays_only.step(o);
+  EXPECT_GT(driven.forward_force_n, 0.0) << "the rays see nothing: it drives on";
+  EXPECT_LT(braked.forward_force_n, driven.forward_force_n);
+  EXPECT_EQ(tracked.moving_action(), MovingAction::kWait) << "slowing for traffic is not being stuck";
+  // A robot reported by the beacon is no tracked body: nothing changes.
+  body.kind = protocol::BodyKind::kRobot;
+  o.neighbours = {body};
+  FleetController robot_beacon(params);
+  EXPECT_NEAR(robot_beacon.step(o).forward_force_n, driven.forward_force_n, 1e-9);
+}
+
 TEST_F(AgentMovingLayerTest, CanBeSwitchedOff) {
   params_.moving_avoid = false;
   FleetController plain(params_);
