@@ -47,6 +47,7 @@ struct Flags {
   std::optional<int> moving;
   std::optional<double> obstacle_speed_mps;
   std::optional<std::string> moving_kind;
+  bool neighbours{false};
   bool track_moving{false};
   int64_t ticks{600};
   bool inproc{false};
@@ -127,6 +128,8 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "every moving obstacle is blind (passes through everything), static_aware or social_force "
                  "(a pedestrian)")
       ->type_name("K")->check(CLI::IsMember({"blind", "static_aware", "social_force"}));
+  app.add_flag("--neighbours", f.neighbours,
+               "turn the neighbour sensor on (the robots' beacons), with the scenario's settings or its defaults");
   app.add_flag("--track-moving", f.track_moving,
                "the neighbour sensor (on, with the scenario's settings or its defaults) also reports the moving "
                "obstacles and pedestrians: position, velocity and size, as a tracker on the robot would");
@@ -218,6 +221,7 @@ void record_how_it_was_made(const Flags& flags, fleet::sim::ProcessOptions& opti
     args.insert(args.end(), {"--obstacle-speed", fleet::common::exact_text(*flags.obstacle_speed_mps)});
   }
   if (flags.moving_kind) args.insert(args.end(), {"--moving-kind", *flags.moving_kind});
+  if (flags.neighbours) args.push_back("--neighbours");
   if (flags.track_moving) args.push_back("--track-moving");
   for (const std::string& fault : flags.faults) args.insert(args.end(), {"--fault", fault});
 }
@@ -277,6 +281,7 @@ int do_main(int argc, char** argv) {
     }
     fleet::sim::set_moving_kind(scenario, kind);
   }
+  if (flags.neighbours) scenario.sensors.neighbours.enabled = true;
   if (flags.track_moving) fleet::sim::track_moving(scenario);
   add_faults(flags, scenario);
   if (flags.check) {

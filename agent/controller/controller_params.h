@@ -91,6 +91,9 @@ struct ControllerParams {
   double track_margin_m{0.3};        // kept between the hull and a tracked body's disc
   double track_reverse_mps{0.5};     // fastest reverse the profile may take
   double track_turn_gap_m{0.8};      // no turning with a tracked body this near the hull
+  bool neighbour_orca{true};         // with the beacons' robots near (in the open), ORCA's half-planes decide
+  double neighbour_orca_range_m{8.0};  // robots this near count
+  double neighbour_orca_open_m{6.0};   // only with no static hit this near on any ray
   // Fleet: a map of the static hits seen so far and a shortest way on it (obstacle_map.h).
   bool plan{true};                   // plan ways on the map; 0: the reactive fleet controller alone
   double plan_cell_m{0.3};           // map cell size

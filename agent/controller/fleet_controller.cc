@@ -7,6 +7,7 @@
 
 #include "agent/controller/way_arcs.h"
 #include "agent/controller/control_math.h"
+#include "agent/controller/orca_controller.h"
 #include "agent/controller/speed_profile.h"
 #include "agent/controller/goal_geometry.h"
 #include "agent/controller/grid_path.h"
@@ -642,6 +643,39 @@ void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, 
   if (std::abs(profile.speed_mps) < std::abs(wanted_mps)) moving_action_ = MovingAction::kWait;
 }
 
+std::optional<Command> FleetController::avoid_robots(const Observation& o) const {
+  const ControllerParams& p = params_;
+  // ORCA (orca_controller.h) against the robots the beacons report near,
+  // with the rays' caps for everything else, towards the way's point.
+  Observation robots = o;
+  robots.neighbours.clear();
+  for (const Neighbour& n : o.neighbours) {
+    if (n.kind == protocol::BodyKind::kRobot && std::hypot(n.rel_x_m, n.rel_y_m) <= p.neighbour_orca_range_m) {
+      robots.neighbours.push_back(n);
+    }
+  }
+  if (robots.neighbours.empty()) return std::nullopt;
+  // In the open only: among walls (corridors, doors) the lanes of the way keep robots
+  // apart, and ORCA's caps on the rays would stall it there.
+  // Nor among moving obstacles: the moving-obstacle layer's (ORCA would take them for walls).
+  for (const RayReading& ray : o.rays) {
+    if (ray.hit == HitKind::kStatic && ray.range_m < p.neighbour_orca_open_m) return std::nullopt;
+    if (ray.hit == HitKind::kMoving) return std::nullopt;
+  }
+  if (lane_ticks_left_ > 0) return std::nullopt;
+  size_t hard = 0;
+  const std::vector<OrcaLine> lines = orca_lines(p, robots, &hard);
+  const Eigen::Vector2d chosen = solve_orca(lines, hard, p.v_max_mps, orca_preferred_velocity(p, robots));
+  Command command;
+  command.behavior = Behavior::kForwardMove;
+  command.linear_damping = p.damping_goal;
+  const double error_rad = chosen.norm() > 0.05 ? std::atan2(chosen.y(), chosen.x()) : heading_error_rad(o);
+  command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
+  command.forward_force_n =
+      speed_force_n(std::max(chosen.x(), -p.orca_reverse_mps), o.forward_speed_mps, p.damping_goal, p);
+  return command;
+}
+
 Command FleetController::step(const Observation& o) {
   check_observation(o);
   for (const Neighbour& n : o.neighbours) tracks_seen_ = tracks_seen_ || n.kind != protocol::BodyKind::kRobot;
@@ -689,8 +723,9 @@ Command FleetController::step(const Observation& o) {
     }
     const bool dynamic_close = (dynamic & kLevel1Mask) != 0;
     if (tracked) moving_action_ = MovingAction::kNone;
-    const std::optional<Command> yielded =
+    std::optional<Command> yielded =
         params_.moving_avoid && !tracked ? respond_to_moving(aim, mask) : std::nullopt;
+    if (!yielded && params_.neighbour_orca) yielded = avoid_robots(aim);
     if (yielded) {
       command = *yielded;
     } else if (const std::optional<Command> arc = on_way_ ? follow_way(o, aim, rays, dynamic) : std::nullopt) {

@@ -70,6 +70,8 @@ class FleetController : public Controller {
   // With tracked moving bodies: the command's speed changed to the first of a
   // profile along the heading that keeps clear of them (speed_profile.h).
   void keep_clear_of_tracks(const Observation& observation, uint32_t mask, Command& command);
+  // With the beacons' robots near: ORCA's half-planes towards the way's point (none when none is near).
+  std::optional<Command> avoid_robots(const Observation& observation) const;
   // Updates the map and the way; true when the robot follows a way (guided_ then
   // holds the observation with the way's point as its goal).
   bool update_way(const Observation& observation);

@@ -152,3 +152,45 @@ TEST_F(AgentFleetControllerTest, ReportsTheActiveRays) {
 
 }  // namespace
 }  // namespace fleet::agent
+
+namespace fleet::agent {
+namespace {
+
+// A robot the neighbour sensor reports 6 m ahead, coming head-on at 1.5 m/s.
+Observation beacon_head_on() {
+  Observation o = testing::clear_observation();
+  o.forward_speed_mps = 1.5;
+  o.neighbours.push_back({1, 6.0, 0.0, -1.5, 0.0, std::sqrt(2.0), protocol::BodyKind::kRobot});
+  return o;
+}
+
+TEST(AgentFleetNeighbourOrcaTest, InTheOpenABeaconRobotIsAvoidedByOrcaVeeringRight) {
+  FleetController fleet(testing::reactive_fleet_params());
+  const Command c = fleet.step(beacon_head_on());
+  EXPECT_EQ(c.behavior, Behavior::kForwardMove);
+  EXPECT_LT(c.turn_force_n, 0.0) << "ORCA's head-on choice is to the right";
+  ControllerParams off = testing::reactive_fleet_params();
+  off.neighbour_orca = false;
+  FleetController rays_only(off);
+  EXPECT_EQ(rays_only.step(beacon_head_on()).behavior, Behavior::kGoalSeeking)
+      << "without it the rays see nothing yet";
+}
+
+TEST(AgentFleetNeighbourOrcaTest, AmongWallsOrMovingObstaclesTheRulesKeepTheRobot) {
+  ControllerParams off = testing::reactive_fleet_params();
+  off.neighbour_orca = false;
+  for (const HitKind kind : {HitKind::kStatic, HitKind::kMoving}) {
+    Observation o = beacon_head_on();
+    testing::hit(o, kLeft, 3.0, kind);  // a wall (within 6 m) or a moving obstacle beside
+    FleetController fleet(testing::reactive_fleet_params());
+    FleetController rays_only(off);
+    const Command a = fleet.step(o);
+    const Command b = rays_only.step(o);
+    EXPECT_EQ(a.behavior, b.behavior);
+    EXPECT_DOUBLE_EQ(a.forward_force_n, b.forward_force_n);
+    EXPECT_DOUBLE_EQ(a.turn_force_n, b.turn_force_n);
+  }
+}
+
+}  // namespace
+}  // namespace fleet::agent

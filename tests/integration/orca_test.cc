@@ -153,6 +153,22 @@ TEST(NeighbourSensor, OrcaWithTheTrackerCrossesTheLanesUntouched) {
   EXPECT_EQ(summary["robots"][0]["collisions"]["static"], 0) << summary.dump(2);
 }
 
+TEST(NeighbourSensor, FleetUsesTheBeaconsInTheOpen) {
+  // circle_8 with the sensor: the fleet controller's ORCA for robots in the open
+  // (neighbour_orca) gets all eight through the centre without a robot contact,
+  // each in 36 simulated seconds or less (63.5 s with the rays' keep-right alone).
+  RunSpec spec{test_scenario("circle_8_neighbours"), -1, {"--seed", "1"}};
+  FleetRun run("fleet_beacons_circle_8", spec);
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  const auto summary = run.summary();
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  for (const auto& robot : summary["robots"]) {
+    EXPECT_EQ(robot["collisions"]["robot"], 0) << summary.dump(2);
+    EXPECT_LE(robot["time_to_goal_s"].get<double>(), 36.0) << summary.dump(2);
+  }
+}
+
 TEST(NeighbourSensor, NoisyNeighboursKeepLockstepRunsIdentical) {
   RunSpec spec = orca_spec("circle_8_noisy_neighbours", 3);
   spec.sim_args.insert(spec.sim_args.end(), {"--max-time", "15"});

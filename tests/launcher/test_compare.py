@@ -63,7 +63,7 @@ def summary(outcome, robots, sim_time_s=60.0):
 
 
 def entry(family="f", label="s", seeded=True):
-    return suite.SceneEntry(family, label, label, seeded, None, None, None, None, False, 1)
+    return suite.SceneEntry(family, label, label, seeded, None, None, None, None, False, False, 1)
 
 
 class SuiteFormat(unittest.TestCase):
@@ -90,6 +90,10 @@ class SuiteFormat(unittest.TestCase):
         self.assertTrue(tracked.track_moving)
         self.assertFalse(plain.track_moving)
         self.assertIn("--track-moving", compare_cmd.scene_overrides(tracked))
+        self.assertNotIn("--neighbours", compare_cmd.scene_overrides(tracked))
+        beacons = suite.parse_suite("families:\n  - name: f\n    scenes:\n"
+                                    "      - {scene: swap_2, neighbours: true}\n", "s.yaml")
+        self.assertEqual(compare_cmd.scene_overrides(beacons.families[0].scenes[0]), ["--neighbours"])
         self.assertNotIn("--track-moving", compare_cmd.scene_overrides(plain))
         with self.assertRaisesRegex(suite.SuiteError, r"track_moving: expected true or false$"):
             suite.parse_suite("families:\n  - name: m\n    scenes:\n"
@@ -124,7 +128,7 @@ class SuiteFormat(unittest.TestCase):
                     suite.parse_suite(text, "s.yaml")
 
     def test_built_in_suites_parse_and_name_existing_scenes(self):
-        for name in ("standard", "smoke", "tracked"):
+        for name in ("standard", "smoke", "tracked", "beacons"):
             parsed = suite.load_suite(ROOT / "scenarios" / "suites" / f"{name}.yaml")
             for family in parsed.families:
                 for scene in family.scenes:

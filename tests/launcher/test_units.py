@@ -170,6 +170,8 @@ class ScenarioOverrides(unittest.TestCase):
         from fleetlib import cli
         args = cli.make_run_parser().parse_args(["crowd", "--moving", "5", "--track-moving"])
         self.assertEqual(run_cmd.scenario_overrides(args), ["--moving", "5", "--track-moving"])
+        beacons = cli.make_run_parser().parse_args(["swap_2", "--neighbours"])
+        self.assertEqual(run_cmd.scenario_overrides(beacons), ["--neighbours"])
         plain = cli.make_run_parser().parse_args(["crowd"])
         self.assertEqual(run_cmd.scenario_overrides(plain), [])
 

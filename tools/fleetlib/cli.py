@@ -176,6 +176,9 @@ def make_run_parser():
     parser.add_argument("--moving-kind", choices=["blind", "static_aware", "social_force"],
                         help="how every moving obstacle moves: blind (through everything), "
                              "static_aware or social_force (pedestrians); default: the scenario's")
+    parser.add_argument("--neighbours", action="store_true",
+                        help="turn the neighbour sensor on: every robot hears the others' beacons "
+                             "(position, velocity; the scenario's settings or the defaults)")
     parser.add_argument("--track-moving", action="store_true",
                         help="give the robots the neighbour sensor with the moving obstacles and "
                              "pedestrians too (position, velocity, size: what a tracker gives)")

@@ -52,7 +52,7 @@ def make_parser():
     parser = argparse.ArgumentParser(
         prog="tools/fleet compare", description=DESCRIPTION,
         formatter_class=lambda prog: argparse.RawDescriptionHelpFormatter(prog, width=100))
-    parser.add_argument("--suite", default="standard", metavar="standard|smoke|tracked|FILE",
+    parser.add_argument("--suite", default="standard", metavar="standard|smoke|tracked|beacons|FILE",
                         help="a built-in suite (scenarios/suites/NAME.yaml) or a suite file "
                              "(default standard)")
     parser.add_argument("--controllers", default=DEFAULT_CONTROLLERS, metavar="A,B,...",
@@ -163,6 +163,8 @@ def scene_overrides(entry):
         argv += ["--obstacle-speed", f"{entry.obstacle_speed_mps:g}"]
     if entry.max_time_s is not None:
         argv += ["--max-time", f"{entry.max_time_s:g}"]
+    if entry.neighbours:
+        argv += ["--neighbours"]
     if entry.track_moving:
         argv += ["--track-moving"]
     return argv

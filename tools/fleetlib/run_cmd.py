@@ -61,8 +61,8 @@ def parse_check_output(text):
 
 
 def scenario_overrides(args):
-    """fleet-sim flags that change the scenario's moving obstacles (run --moving, --obstacle-speed, --moving-kind,
-    --track-moving)."""
+    """fleet-sim flags that change the scenario's moving obstacles and sensors (run --moving, --obstacle-speed,
+    --moving-kind, --neighbours, --track-moving)."""
     argv = []
     if getattr(args, "moving", None) is not None:
         argv += ["--moving", str(args.moving)]
@@ -70,6 +70,8 @@ def scenario_overrides(args):
         argv += ["--obstacle-speed", f"{args.obstacle_speed:g}"]
     if getattr(args, "moving_kind", None) is not None:
         argv += ["--moving-kind", args.moving_kind]
+    if getattr(args, "neighbours", False):
+        argv += ["--neighbours"]
     if getattr(args, "track_moving", False):
         argv += ["--track-moving"]
     for fault in getattr(args, "fault", None) or []:  # checked by fleet-sim --check too

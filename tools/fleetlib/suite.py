@@ -9,10 +9,12 @@ import yaml
 
 # One scene of a family: `scene` is a built-in name or a file (relative to the suite file);
 # `label` names it in the results (default: the scene name); seeded=False runs seed 1 only (a
-# scene with nothing random gives the same lockstep run for every seed); track_moving=True gives
-# the robots the neighbour sensor with the moving obstacles (fleet-sim --track-moving).
+# scene with nothing random gives the same lockstep run for every seed); neighbours=True turns the
+# neighbour sensor on (fleet-sim --neighbours), track_moving=True makes it report the moving
+# obstacles too (fleet-sim --track-moving).
 SceneEntry = collections.namedtuple(
-    "SceneEntry", "family label scene seeded max_time_s agents moving obstacle_speed_mps track_moving line")
+    "SceneEntry",
+    "family label scene seeded max_time_s agents moving obstacle_speed_mps neighbours track_moving line")
 Suite = collections.namedtuple("Suite", "name description seeds families")
 Family = collections.namedtuple("Family", "name scenes")
 
@@ -20,7 +22,7 @@ LABEL_RE = re.compile(r"^[A-Za-z0-9_.-]+$")
 SUITE_KEYS = {"name", "description", "seeds", "families"}
 FAMILY_KEYS = {"name", "scenes"}
 SCENE_KEYS = {"scene", "label", "seeded", "max_time_s", "agents", "moving", "obstacle_speed_mps",
-              "track_moving"}
+              "neighbours", "track_moving"}
 MAX_SEEDS = 1000
 
 
@@ -160,6 +162,8 @@ def parse_suite(text, source):
                 obstacle_speed_mps=check.number(entry["obstacle_speed_mps"],
                                                 f"{s_field}.obstacle_speed_mps", minimum=0.0)
                 if "obstacle_speed_mps" in entry else None,
+                neighbours=check.boolean(entry["neighbours"], f"{s_field}.neighbours")
+                if "neighbours" in entry else False,
                 track_moving=check.boolean(entry["track_moving"], f"{s_field}.track_moving")
                 if "track_moving" in entry else False,
                 line=s_node.start_mark.line + 1))
