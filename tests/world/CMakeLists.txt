@@ -1,4 +1,4 @@
-fleet_add_test(world_geometry_test SOURCES planar_geometry_test.cc body_grid_test.cc LIBS fleet_world)
+fleet_add_test(world_geometry_test SOURCES planar_geometry_test.cc body_grid_test.cc upright_ray_test.cc LIBS fleet_world)
 fleet_add_test(world_rays_test SOURCES world_rays_test.cc LIBS fleet_world)
 fleet_add_test(world_physics_test SOURCES world_physics_test.cc LIBS fleet_world)
 fleet_add_test(world_parts_test SOURCES moving_path_test.cc contact_fault_test.cc contact_tracker_test.cc
