@@ -7,8 +7,6 @@
 namespace fleet::sim {
 namespace {
 
-constexpr double kCellLimit = 1073741824.0;  // 2^30: cell numbers stay far from int32 overflow
-
 // The floor-plane box around a rect.
 void rect_bounds(const OrientedRect& rect, Eigen::Vector2d* min_m, Eigen::Vector2d* max_m) {
   *min_m = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
@@ -38,12 +36,6 @@ BodyGrid::CellBox BodyGrid::CellBox::clipped(const CellBox& other) const {
 }
 
 BodyGrid::BodyGrid(const Eigen::Vector2d& origin_m, double cell_m) : origin_m_(origin_m), cell_m_(cell_m) {}
-
-int32_t BodyGrid::cell_of(double v_m, double origin_m) const {
-  const double c = std::floor((v_m - origin_m) / cell_m_);
-  if (!(c == c)) return 0;  // NaN
-  return static_cast<int32_t>(std::clamp(c, -kCellLimit, kCellLimit));
-}
 
 BodyGrid::CellBox BodyGrid::cells_of(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m) const {
   return {cell_of(min_m.x(), origin_m_.x()), cell_of(min_m.y(), origin_m_.y()), cell_of(max_m.x(), origin_m_.x()),

@@ -21,7 +21,6 @@ constexpr unsigned long kCatGround = 1;
 constexpr unsigned long kCatStatic = 2;
 constexpr unsigned long kCatMoving = 4;
 constexpr unsigned long kCatRobot = 8;
-constexpr unsigned long kCatRay = 16;
 
 constexpr int kMaxContacts = 4;
 constexpr double kContactFriction = 0.3;
@@ -49,13 +48,9 @@ void set_yaw(dBodyID body, double yaw_rad) {
   dBodySetQuaternion(body, q);
 }
 
-// Distance along `ray` to `geom`, if it hits.
-bool ray_hits(dGeomID ray, dGeomID geom, double* distance_m) {
-  dContactGeom contact;
-  if (dCollide(ray, geom, 1, &contact, sizeof(dContactGeom)) == 0) return false;
-  *distance_m = contact.depth;
-  return true;
-}
+// The x axis of an upright body's rotation as ODE holds it (its first
+// column), so that our rays see the box ODE collides, to the bit.
+Eigen::Vector2d ode_axis_x(const dReal* rotation) { return {rotation[0], rotation[4]}; }
 
 // The floor-plane box a geom's AABB covers.
 void planar_aabb(dGeomID geom, Eigen::Vector2d* min_m, Eigen::Vector2d* max_m) {
@@ -87,23 +82,15 @@ bool drove_in(dGeomID geom, const dContact* contact, int n, double sign) {
 RobotInput brake_input() { return {0.0, 0.0, kBrakeDamping}; }
 
 struct World::Ode {
-  explicit Ode(int ray_count) {
+  Ode() {
     dInitODE2(0);
     world = dWorldCreate();
     space = dHashSpaceCreate(nullptr);
     dHashSpaceSetLevels(space, -1, 9);
     contacts = dJointGroupCreate(0);
-    for (int i = 0; i < ray_count; ++i) {
-      dGeomID ray = dCreateRay(nullptr, 1.0);
-      dGeomSetCategoryBits(ray, kCatRay);
-      dGeomSetCollideBits(ray, kCatStatic | kCatMoving | kCatRobot);
-      dGeomRaySetClosestHit(ray, 1);
-      rays.push_back(ray);
-    }
   }
   ~Ode() {
     for (dGeomID geom : loose_geoms) dGeomDestroy(geom);
-    for (dGeomID ray : rays) dGeomDestroy(ray);
     dJointGroupDestroy(contacts);
     dSpaceDestroy(space);  // destroys the geoms it holds
     dWorldDestroy(world);
@@ -115,7 +102,6 @@ struct World::Ode {
   dWorldID world{};
   dSpaceID space{};
   dJointGroupID contacts{};
-  std::vector<dGeomID> rays;          // one per query thread
   std::vector<dGeomID> loose_geoms;  // in no space: the floor and the static boxes
 };
 
@@ -145,10 +131,9 @@ struct World::Moving {
 World::World(const Scenario& scenario, int threads)
     : scenario_(scenario),
       dt_s_(scenario.stepping.dt_s),
-      ode_(std::make_unique<Ode>(std::max(1, threads))),
+      ode_(std::make_unique<Ode>()),
       pool_(threads),
       probes_(static_cast<size_t>(pool_.size())) {
-  for (size_t i = 0; i < probes_.size(); ++i) probes_[i].ray = ode_->rays[i];
   dWorldSetGravity(ode_->world, 0.0, 0.0, -9.81);
   dWorldSetERP(ode_->world, 0.2);
   dWorldSetCFM(ode_->world, 1e-5);
@@ -213,7 +198,7 @@ World::World(const Scenario& scenario, int threads)
     dGeomSetBody(m.geom, m.body);
     dGeomSetData(m.geom, &tags_.back());
     dGeomSetCategoryBits(m.geom, kCatMoving);
-    dGeomSetCollideBits(m.geom, kCatRobot | kCatRay);
+    dGeomSetCollideBits(m.geom, kCatRobot);
     dynamic_geoms_.push_back(m.geom);
     if (m.pedestrian) {
       has_pedestrians_ = true;
@@ -246,7 +231,7 @@ World::World(const Scenario& scenario, int threads)
     dGeomSetBody(r.geom, r.body);
     dGeomSetData(r.geom, &tags_.back());
     dGeomSetCategoryBits(r.geom, kCatRobot);
-    dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot | kCatRay);
+    dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot);
     dynamic_geoms_.push_back(r.geom);
     robots_.push_back(r);
   }
@@ -268,15 +253,26 @@ World::World(const Scenario& scenario, int threads)
 void World::refresh_body_grid() {
   dynamic_rects_.clear();
   dynamic_owners_.clear();
+  dynamic_sights_.clear();
   for (const Moving& m : moving_) {
     const dReal* p = dBodyGetPosition(m.body);
     dynamic_rects_.push_back({{p[0], p[1]}, m.half_extents_m.head<2>(), 0.0});
     dynamic_owners_.push_back(-1);
+    const Eigen::Vector3d center(p[0], p[1], p[2]);
+    if (m.pedestrian) {
+      // As the capsule geom was made: the cylinder's length halved.
+      const double length_m = std::max(0.0, 2.0 * m.half_extents_m.z() - 2.0 * m.walker.radius_m);
+      dynamic_sights_.push_back({true, {}, {center, m.walker.radius_m, 0.5 * length_m}, *m.tag});
+    } else {
+      dynamic_sights_.push_back({false, {center, ode_axis_x(dBodyGetRotation(m.body)), m.half_extents_m}, {}, *m.tag});
+    }
   }
   for (const Robot& r : robots_) {
     const dReal* p = dBodyGetPosition(r.body);
     dynamic_rects_.push_back({{p[0], p[1]}, r.half_extents_m.head<2>(), yaw_of(r.body)});
     dynamic_owners_.push_back(r.tag->id);
+    dynamic_sights_.push_back(
+        {false, {{p[0], p[1], p[2]}, ode_axis_x(dBodyGetRotation(r.body)), r.half_extents_m}, {}, *r.tag});
   }
   grid_->set_dynamic(dynamic_rects_, dynamic_owners_);
   dynamic_circles_.clear();
@@ -301,8 +297,9 @@ void World::add_static_box(const BoxSpec& box) {
   dGeomSetRotation(geom, rotation);
   dGeomSetData(geom, &tags_.back());
   dGeomSetCategoryBits(geom, kCatStatic);
-  dGeomSetCollideBits(geom, kCatRobot | kCatRay);
+  dGeomSetCollideBits(geom, kCatRobot);
   statics_.push_back({tags_.back(), box.center_m, box.yaw_rad, box.half_extents_m});
+  static_sights_.push_back({box.center_m, ode_axis_x(dGeomGetRotation(geom)), box.half_extents_m});
 }
 
 void World::set_robot_input(int robot_id, const RobotInput& input) {
@@ -530,14 +527,8 @@ void World::cast_rays(int robot_id, std::vector<RayHit>& hits) {
   cast_rays_with(robot_id, hits, probes_[0]);
 }
 
-void World::settle_geoms() const {
-  for (dGeomID geom : dynamic_geoms_) dGeomGetPosition(geom);
-  for (dGeomID geom : static_geoms_) dGeomGetPosition(geom);
-}
-
 void World::cast_rays_all(std::vector<std::vector<RayHit>>& hits) {
   hits.resize(robots_.size());
-  if (pool_.size() > 1) settle_geoms();
   pool_.for_each(robot_count(), [&](int i, int worker) {
     cast_rays_with(i, hits[static_cast<size_t>(i)], probes_[static_cast<size_t>(worker)]);
   });
@@ -554,25 +545,19 @@ void World::clearance_all(std::vector<double>& clearances) const {
 }
 
 void World::cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe) const {
-  const Robot& r = robots_.at(static_cast<size_t>(robot_id));
+  const size_t self = moving_.size() + static_cast<size_t>(robot_id);  // the robot's dynamic index
+  const OrientedRect& hull = dynamic_rects_.at(self);
   const auto& rays = scenario_.sensors.rays;
   hits.resize(rays.size());
-  const dReal* p = dBodyGetPosition(r.body);
-  const double yaw = yaw_of(r.body);
-  const double z = scenario_.sensors.height_m;
+  const Eigen::Vector2d from = hull.center_m;
+  HorizontalRay ray{{from.x(), from.y(), scenario_.sensors.height_m}, {}, 0.0};
   for (size_t i = 0; i < rays.size(); ++i) {
-    const double a = yaw + rays[i].angle_rad;
     const double reach = rays[i].max_range_m;
-    const Eigen::Vector2d from(p[0], p[1]);
-    const Eigen::Vector2d to = from + reach * Eigen::Vector2d(std::cos(a), std::sin(a));
-    RayHit& best = hits[i];
-    best = {reach, false, {}};
-    dGeomRaySetLength(probe.ray, reach);
-    dGeomRaySet(probe.ray, p[0], p[1], z, std::cos(a), std::sin(a), 0.0);
-    grid_->candidates(from.cwiseMin(to), from.cwiseMax(to), probe.statics, probe.dynamics, probe.scratch);
+    ray.direction = ray_direction(hull.yaw_rad + rays[i].angle_rad);
+    ray.length_m = reach;
     // Only a body whose footprint's bounding circle the ray's floor trace
-    // meets can be hit: the others skip ODE's exact test.
-    const Eigen::Vector2d along = to - from;
+    // meets can be hit: the others skip the exact test.
+    const Eigen::Vector2d along = reach * ray.direction;
     const double length2 = std::max(along.squaredNorm(), 1e-300);
     const auto may_hit = [&](const Eigen::Vector3d& circle) {
       const Eigen::Vector2d c = circle.head<2>() - from;
@@ -580,22 +565,32 @@ void World::cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe
       const double reach_m = circle.z() * (1.0 + 1e-9) + 1e-6;
       return (c - t * along).squaredNorm() <= reach_m * reach_m;
     };
-    double distance_m = 0.0;
-    for (int k : probe.statics) {
-      if (!may_hit(static_circles_[static_cast<size_t>(k)])) continue;
-      const dGeomID geom = static_geoms_[static_cast<size_t>(k)];
-      if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
-        best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
+    // The nearest hit short of the range; of hits at the same distance, a
+    // static body before a moving one or a robot, then the lower index (not
+    // the order the grid offers them in).
+    RayHit& best = hits[i];
+    best = {reach, false, {}};
+    size_t best_rank = 0;
+    const auto take = [&](const std::optional<double>& d, size_t rank, const BodyTag& tag) {
+      if (d && (*d < best.range_m || (best.hit && *d == best.range_m && rank < best_rank))) {
+        best = {*d, true, tag};
+        best_rank = rank;
       }
-    }
-    for (int k : probe.dynamics) {
-      const dGeomID geom = dynamic_geoms_[static_cast<size_t>(k)];
-      if (geom == r.geom) continue;  // a robot's rays never hit itself
-      if (!may_hit(dynamic_circles_[static_cast<size_t>(k)])) continue;
-      if (ray_hits(probe.ray, geom, &distance_m) && distance_m < best.range_m) {
-        best = {distance_m, true, *static_cast<const BodyTag*>(dGeomGetData(geom))};
+    };
+    const auto offer = [&](bool is_static, int k) {
+      const size_t j = static_cast<size_t>(k);
+      if (is_static) {
+        if (may_hit(static_circles_[j])) take(ray_box_distance_m(ray, static_sights_[j]), j, statics_[j].tag);
+        return;
       }
-    }
+      if (j == self || !may_hit(dynamic_circles_[j])) return;  // a robot's rays never hit itself
+      const DynamicSight& body = dynamic_sights_[j];
+      take(body.is_capsule ? ray_capsule_distance_m(ray, body.capsule) : ray_box_distance_m(ray, body.box),
+           statics_.size() + j, body.tag);
+    };
+    // The cells nearest the robot first: once a hit is nearer than the cells ahead, they cannot matter.
+    grid_->along_segment(from, ray.direction, reach, probe.scratch, offer,
+                         [&](double ahead_m) { return best.hit && best.range_m < ahead_m; });
   }
 }
 

@@ -10,14 +10,21 @@
 //
 // Threads: a World made with threads > 1 owns a pool (common/thread_pool.h)
 // and answers the per-robot queries for every robot at once on it
-// (cast_rays_all, clearance_all): each worker has its own ray geom and grid
-// scratch, each robot's answer is written at its index, so the results are
-// the same bits as the serial loop's. The step itself stays serial.
+// (cast_rays_all, clearance_all): each worker has its own grid scratch, each
+// robot's answer is written at its index, so the results are the same bits as
+// the serial loop's. The step itself stays serial.
+//
+// Rays do not use ODE: every body is upright (boxes turned about the
+// vertical, pedestrians' upright capsules) and every ray horizontal, so they
+// are cast with our own geometry (sim/geometry/upright_ray.h, ODE's
+// semantics and distances) against the poses ODE left after the last step,
+// read once per step. The queries share no state and scale over the pool.
 //
 // Broad phase: robots live in an ODE hash space (their contacts with each
 // other); static boxes, moving obstacles and pedestrians are in no space but
-// in a BodyGrid, which finds the candidates of every ray and of every contact
-// of a robot with them, so neither grows with the number of bodies. Both are
+// in a BodyGrid, which finds the bodies along every ray (its cells nearest
+// first) and the candidates of every contact of a robot with them, so neither
+// grows with the number of bodies. Both are
 // sparse: nothing in the world is sized by the arena's area.
 #pragma once
 
@@ -35,6 +42,7 @@
 #include "sim/world/moving_path.h"
 #include "sim/scenario/static_clearance.h"
 #include "sim/geometry/planar_geometry.h"
+#include "sim/geometry/upright_ray.h"
 
 struct dxGeom;  // ODE's geom, kept out of this header
 
@@ -99,7 +107,10 @@ class World {
   void step();
 
   RobotPose robot_pose(int robot_id) const;
-  // True ranges of every ray of the robot's sensor layout (no noise), in layout order.
+  // True ranges of every ray of the robot's sensor layout (no noise), in
+  // layout order: the nearest body closer than the ray's range (never the
+  // robot itself); of bodies at the same distance, a static one before a
+  // moving obstacle or a robot, then the lower index.
   void cast_rays(int robot_id, std::vector<RayHit>& hits);
   // Smallest distance from the robot's hull to any other body, seen from above.
   double clearance_m(int robot_id) const;
@@ -134,12 +145,17 @@ class World {
   struct Robot;
   struct Moving;
   struct Crowd;
-  // What one query thread works with.
-  struct Probe {
-    dxGeom* ray{};
+  // What one query thread works with (a cache line of its own: the threads
+  // write theirs at every query).
+  struct alignas(64) Probe {
     BodyGrid::Scratch scratch;
-    std::vector<int> statics;
-    std::vector<int> dynamics;
+  };
+  // What a ray sees of a moving obstacle or a robot.
+  struct DynamicSight {
+    bool is_capsule{false};  // pedestrians
+    UprightBox box;
+    UprightCapsule capsule;
+    BodyTag tag;
   };
 
   static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
@@ -153,9 +169,6 @@ class World {
   void pedestrian_accelerations();
   std::pair<size_t, size_t> group_of(size_t moving_index) const;
   void cast_rays_with(int robot_id, std::vector<RayHit>& hits, Probe& probe) const;
-  // Brings every geom's cached pose up to date, so that queries on several
-  // threads only read ODE's geoms (dCollide updates a stale one in place).
-  void settle_geoms() const;
 
   Scenario scenario_;
   double dt_s_;
@@ -176,6 +189,8 @@ class World {
   std::vector<OrientedRect> dynamic_rects_;  // reused every step
   std::vector<Eigen::Vector3d> static_circles_;   // per grid index: footprint centre x, y and bounding radius
   std::vector<Eigen::Vector3d> dynamic_circles_;
+  std::vector<UprightBox> static_sights_;     // per grid static index: what rays see
+  std::vector<DynamicSight> dynamic_sights_;  // per grid dynamic index, refreshed every step
   std::vector<int> dynamic_owners_;
   std::vector<int> near_statics_;            // query scratch, reused
   std::vector<int> near_dynamics_;

@@ -11,3 +11,4 @@ fleet_add_test(world_neighbour_sensor_test SOURCES neighbour_sensor_test.cc LIBS
 fleet_add_test(world_social_force_test SOURCES social_force_test.cc pedestrian_groups_test.cc LIBS fleet_world)
 fleet_add_test(world_threads_test SOURCES world_threads_test.cc LIBS fleet_world fleet_bench fleet_scenario)
 fleet_add_test(world_velocity_motor_test SOURCES velocity_motor_test.cc LIBS fleet_world)
+fleet_add_test(world_rays_ode_test SOURCES world_rays_ode_test.cc LIBS fleet_world fleet_scenario)
