@@ -35,7 +35,8 @@ BodyGrid::CellBox BodyGrid::CellBox::clipped(const CellBox& other) const {
   return {std::max(x0, other.x0), std::max(y0, other.y0), std::min(x1, other.x1), std::min(y1, other.y1)};
 }
 
-BodyGrid::BodyGrid(const Eigen::Vector2d& origin_m, double cell_m) : origin_m_(origin_m), cell_m_(cell_m) {}
+BodyGrid::BodyGrid(const Eigen::Vector2d& origin_m, double cell_m)
+    : origin_m_(origin_m), cell_m_(cell_m), per_cell_(1.0 / cell_m) {}
 
 BodyGrid::CellBox BodyGrid::cells_of(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m) const {
   return {cell_of(min_m.x(), origin_m_.x()), cell_of(min_m.y(), origin_m_.y()), cell_of(max_m.x(), origin_m_.x()),

@@ -108,6 +108,15 @@ class BodyGrid {
     if (!(c == c)) return 0;  // NaN
     return static_cast<int32_t>(std::clamp(c, -kCellLimit, kCellLimit));
   }
+  // cell_of by a product, not a quotient: it may differ by rounding where
+  // v_m is a cell's edge, so only for bounds already widened by kSegmentSlack_m.
+  int32_t widened_cell_of(double v_m, double origin_m) const {
+    const double c = (v_m - origin_m) * per_cell_;
+    if (!(c == c)) return 0;  // NaN
+    const double clamped = std::clamp(c, -kCellLimit, kCellLimit);
+    const auto truncated = static_cast<int32_t>(clamped);  // the floor, but for negatives with a fraction
+    return truncated - (clamped < truncated ? 1 : 0);
+  }
   CellBox cells_of(const Eigen::Vector2d& min_m, const Eigen::Vector2d& max_m) const;
   void begin_query(Scratch& scratch) const;
   // Most cells a query visits before it tests every body instead.
@@ -115,6 +124,7 @@ class BodyGrid {
 
   Eigen::Vector2d origin_m_;
   double cell_m_;
+  double per_cell_;  // 1 / cell_m_
   Layer statics_;
   Layer dynamics_;
   std::vector<int> owners_;
@@ -153,7 +163,9 @@ void BodyGrid::along_segment(const Eigen::Vector2d& from_m, const Eigen::Vector2
   }
   CellBox occupied = statics_.bounds;
   occupied.add(dynamics_.bounds);
-  const CellBox box = cells_of(lo, hi).clipped(occupied);
+  const CellBox box = CellBox{widened_cell_of(lo.x(), origin_m_.x()), widened_cell_of(lo.y(), origin_m_.y()),
+                              widened_cell_of(hi.x(), origin_m_.x()), widened_cell_of(hi.y(), origin_m_.y())}
+                          .clipped(occupied);
   if (box.empty()) return;
   if (box.count() > visit_budget()) {
     for (size_t i = 0; i < statics_.rects.size(); ++i) offer_static(static_cast<int>(i));
@@ -196,8 +208,8 @@ void BodyGrid::along_segment(const Eigen::Vector2d& from_m, const Eigen::Vector2
     if (t0 <= t1) {
       const double b0 = from_m[b] + t0 * direction[b];
       const double b1 = from_m[b] + t1 * direction[b];
-      const int32_t c0 = std::max(box.first(b), cell_of(std::min(b0, b1) - kSegmentSlack_m, origin_m_[b]));
-      const int32_t c1 = std::min(box.last(b), cell_of(std::max(b0, b1) + kSegmentSlack_m, origin_m_[b]));
+      const int32_t c0 = std::max(box.first(b), widened_cell_of(std::min(b0, b1) - kSegmentSlack_m, origin_m_[b]));
+      const int32_t c1 = std::min(box.last(b), widened_cell_of(std::max(b0, b1) + kSegmentSlack_m, origin_m_[b]));
       for (int32_t c = c0; c <= c1; ++c) {
         if (a == 0) {
           visit(k, c);
