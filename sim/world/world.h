@@ -24,8 +24,8 @@
 // other); static boxes, moving obstacles and pedestrians are in no space but
 // in a BodyGrid, which finds the bodies along every ray (its cells nearest
 // first) and the candidates of every contact of a robot with them, so neither
-// grows with the number of bodies. Both are
-// sparse: nothing in the world is sized by the arena's area.
+// grows with the number of bodies. Both are sparse: nothing in the world is
+// sized by the arena's area.
 #pragma once
 
 #include <memory>

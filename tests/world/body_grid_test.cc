@@ -179,7 +179,9 @@ TEST(BodyGrid, AlongSegmentFindsTheNearestBodyOfBruteForce) {
     std::vector<OrientedRect> statics;
     std::vector<OrientedRect> dynamics;
     std::vector<int> owners;
-    for (int i = 0; i < 60; ++i) statics.push_back({{pos(random), pos(random)}, {size(random), size(random)}, yaw(random)});
+    for (int i = 0; i < 60; ++i) {
+      statics.push_back({{pos(random), pos(random)}, {size(random), size(random)}, yaw(random)});
+    }
     for (int i = 0; i < 80; ++i) {
       dynamics.push_back({{pos(random), pos(random)}, {0.5, 0.3}, yaw(random)});
       owners.push_back(i);
@@ -236,7 +238,8 @@ TEST(BodyGrid, AlongSegmentSeesOversizedWallsAndLongRays) {
   dut.set_dynamic(dynamics, {0, 1});
   BodyGrid::Scratch scratch;
   // Beside the east wall (its face at half - 1), heading for it.
-  EXPECT_DOUBLE_EQ(nearest_by_walk(dut, statics, dynamics, {half - 3.5, 5.0}, {1.0, 0.0}, 10.0, scratch).distance_m, 2.5);
+  const Nearest east = nearest_by_walk(dut, statics, dynamics, {half - 3.5, 5.0}, {1.0, 0.0}, 10.0, scratch);
+  EXPECT_DOUBLE_EQ(east.distance_m, 2.5);
   // A ray 10^6 m long, corner to corner: its box holds more cells than the grid; the answer is brute force's.
   const Eigen::Vector2d diagonal = Eigen::Vector2d(1.0, 1.0).normalized();
   for (const Eigen::Vector2d& from : {Eigen::Vector2d(-30.0, -30.0), Eigen::Vector2d(-half + 5.0, -half + 5.0)}) {

@@ -130,13 +130,13 @@ void expect_rays_equal_odes(const Scenario& scenario, int ticks, Seen& seen) {
         const RayHit expected = ode.cast(world, i, scenario.sensors.rays[k]);
         const RayHit& got = hits[k];
         ++seen.rays;
-        ASSERT_EQ(got.hit, expected.hit) << scenario.name << " tick " << tick << " robot " << i << " ray " << k
-                                         << ": range " << got.range_m << " against ODE's " << expected.range_m;
-        ASSERT_NEAR(got.range_m, expected.range_m, 1e-9) << scenario.name << " tick " << tick << " robot " << i
-                                                         << " ray " << k;
+        const std::string where = scenario.name + " tick " + std::to_string(tick) + " robot " + std::to_string(i) +
+                                  " ray " + std::to_string(k);
+        ASSERT_EQ(got.hit, expected.hit) << where << ": range " << got.range_m << " against ODE's " << expected.range_m;
+        ASSERT_NEAR(got.range_m, expected.range_m, 1e-9) << where;
         if (!got.hit) continue;
-        ASSERT_EQ(got.what.kind, expected.what.kind) << scenario.name << " tick " << tick << " robot " << i << " ray " << k;
-        ASSERT_EQ(got.what.id, expected.what.id) << scenario.name << " tick " << tick << " robot " << i << " ray " << k;
+        ASSERT_EQ(got.what.kind, expected.what.kind) << where;
+        ASSERT_EQ(got.what.id, expected.what.id) << where;
         switch (got.what.kind) {
           case BodyKind::kStatic: ++seen.statics; break;
           case BodyKind::kMoving: ++(world.is_pedestrian(got.what.id) ? seen.pedestrians : seen.moving_boxes); break;
@@ -170,7 +170,8 @@ TEST(WorldRaysOde, ThesisArenaWithRobotsAndMovingObstaclesEqualsOde) {
 
 TEST(WorldRaysOde, PedestriansEqualOde) {
   // The plaza with more robots among its 100 walkers; the corridor's groups as they are.
-  for (const auto& [name, robots] : {std::pair<const char*, int>{"pedestrians_plaza", 12}, {"pedestrians_corridor", 2}}) {
+  using Scene = std::pair<const char*, int>;  // name, robots
+  for (const auto& [name, robots] : {Scene{"pedestrians_plaza", 12}, Scene{"pedestrians_corridor", 2}}) {
     Scenario scenario = load(name);
     resize_fleet(scenario, robots);
     Seen seen;
