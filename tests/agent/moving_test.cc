@@ -140,11 +140,13 @@ TEST(AgentTrackedMovingTest, WithTrackMovingItWaitsForABodyTheTrackerSeesComing)
   EXPECT_GT(driven.forward_force_n, 0.0) << "the rays see nothing: it drives on";
   EXPECT_LT(braked.forward_force_n, driven.forward_force_n);
   EXPECT_EQ(tracked.moving_action(), MovingAction::kWait) << "slowing for traffic is not being stuck";
-  // A robot reported by the beacon is no tracked body: nothing changes.
+  // A robot reported by the beacon is no tracked body: the speed profile leaves it alone.
   body.kind = protocol::BodyKind::kRobot;
   o.neighbours = {body};
   FleetController robot_beacon(params);
-  EXPECT_NEAR(robot_beacon.step(o).forward_force_n, driven.forward_force_n, 1e-9);
+  params.track_moving = false;
+  FleetController untracked(params);
+  EXPECT_DOUBLE_EQ(robot_beacon.step(o).forward_force_n, untracked.step(o).forward_force_n);
 }
 
 TEST_F(AgentMovingLayerTest, CanBeSwitchedOff) {
