@@ -45,4 +45,8 @@ double speed_force_n(double target_mps, double speed_mps, double damping,
   return clamp_abs(force, p.max_force_n);
 }
 
+double speed_of_force_mps(double force_n, double speed_mps, double damping, const ControllerParams& p) {
+  return (force_n / p.mass_kg + p.speed_gain * speed_mps) / (damping + p.speed_gain);
+}
+
 }  // namespace fleet::agent

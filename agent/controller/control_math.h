@@ -32,6 +32,9 @@ double yaw_rate_turn_force_n(double target_rate_radps, double yaw_rate_radps,
 // the present speed towards it, capped at +-max_force_n.
 double speed_force_n(double target_mps, double speed_mps, double damping,
                      const ControllerParams& p);
+// The target speed a forward force of speed_force_n stands for (its inverse,
+// where the cap did not bind): the speed the command holds once settled.
+double speed_of_force_mps(double force_n, double speed_mps, double damping, const ControllerParams& p);
 
 // Clamps v to [-limit, limit].
 double clamp_abs(double v, double limit);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 
 #include "agent/controller/way_arcs.h"
 #include "agent/controller/control_math.h"
@@ -613,9 +614,8 @@ void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, 
     bodies.push_back({{n.rel_x_m, n.rel_y_m}, {n.vx_mps, n.vy_mps}, n.radius_m});
   }
   if (bodies.empty()) return;
-  // The speed the command's force holds once settled (speed_force_n inverted).
-  const double wanted_mps = (command.forward_force_n / p.mass_kg + p.speed_gain * o.forward_speed_mps) /
-                            (command.linear_damping + p.speed_gain);
+  const double wanted_mps =
+      speed_of_force_mps(command.forward_force_n, o.forward_speed_mps, command.linear_damping, p);
   SpeedProfileQuery query;
   query.half_extent_m = p.robot_half_extent_m;
   query.margin_m = p.track_margin_m;
@@ -629,9 +629,7 @@ void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, 
   const SpeedProfile profile = plan_speed_profile(query, bodies);
   // A turn swings the corners sideways: none with a tracked body beside the hull.
   for (const TrackedDisc& b : bodies) {
-    const double dx = std::max(0.0, std::abs(b.position_m.x()) - p.robot_half_extent_m);
-    const double dy = std::max(0.0, std::abs(b.position_m.y()) - p.robot_half_extent_m);
-    if (std::hypot(dx, dy) - b.radius_m < p.track_turn_gap_m) {
+    if (distance_to_square(b.position_m, p.robot_half_extent_m) - b.radius_m < p.track_turn_gap_m) {
       command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
       break;
     }
@@ -645,34 +643,29 @@ void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, 
 
 std::optional<Command> FleetController::avoid_robots(const Observation& o) const {
   const ControllerParams& p = params_;
-  // ORCA (orca_controller.h) against the robots the beacons report near,
-  // with the rays' caps for everything else, towards the way's point.
-  Observation robots = o;
-  robots.neighbours.clear();
-  for (const Neighbour& n : o.neighbours) {
-    if (n.kind == protocol::BodyKind::kRobot && std::hypot(n.rel_x_m, n.rel_y_m) <= p.neighbour_orca_range_m) {
-      robots.neighbours.push_back(n);
-    }
-  }
-  if (robots.neighbours.empty()) return std::nullopt;
-  // In the open only: among walls (corridors, doors) the lanes of the way keep robots
-  // apart, and ORCA's caps on the rays would stall it there.
-  // Nor among moving obstacles: the moving-obstacle layer's (ORCA would take them for walls).
+  // In the open only: among walls (corridors, doors) the lanes of the way keep
+  // robots apart, and ORCA's caps on the rays would stall it there. Nor among
+  // moving obstacles: they are the moving-obstacle layer's (ORCA would take
+  // them for walls).
+  if (lane_ticks_left_ > 0) return std::nullopt;
   for (const RayReading& ray : o.rays) {
     if (ray.hit == HitKind::kStatic && ray.range_m < p.neighbour_orca_open_m) return std::nullopt;
     if (ray.hit == HitKind::kMoving) return std::nullopt;
   }
-  if (lane_ticks_left_ > 0) return std::nullopt;
+  const auto near_robot = [&](const Neighbour& n) {
+    return n.kind == protocol::BodyKind::kRobot && std::hypot(n.rel_x_m, n.rel_y_m) <= p.neighbour_orca_range_m;
+  };
+  if (std::none_of(o.neighbours.begin(), o.neighbours.end(), near_robot)) return std::nullopt;
+  // ORCA (orca_controller.h) against those robots, with the rays' caps for
+  // everything else, towards the way's point.
+  Observation robots = o;
+  robots.neighbours.clear();
+  std::copy_if(o.neighbours.begin(), o.neighbours.end(), std::back_inserter(robots.neighbours), near_robot);
   size_t hard = 0;
   const std::vector<OrcaLine> lines = orca_lines(p, robots, &hard);
   const Eigen::Vector2d chosen = solve_orca(lines, hard, p.v_max_mps, orca_preferred_velocity(p, robots));
-  Command command;
+  Command command = orca_drive(p, o, chosen);
   command.behavior = Behavior::kForwardMove;
-  command.linear_damping = p.damping_goal;
-  const double error_rad = chosen.norm() > 0.05 ? std::atan2(chosen.y(), chosen.x()) : heading_error_rad(o);
-  command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
-  command.forward_force_n =
-      speed_force_n(std::max(chosen.x(), -p.orca_reverse_mps), o.forward_speed_mps, p.damping_goal, p);
   return command;
 }
 

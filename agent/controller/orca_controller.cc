@@ -74,6 +74,18 @@ Eigen::Vector2d turned(const Eigen::Vector2d& v, int side) {
 
 }  // namespace
 
+Command orca_drive(const ControllerParams& p, const Observation& o, const Eigen::Vector2d& velocity) {
+  const double error_rad =
+      velocity.norm() > kNoDirectionMps ? std::atan2(velocity.y(), velocity.x()) : heading_error_rad(o);
+  Command command;
+  command.behavior = Behavior::kGoalSeeking;
+  command.linear_damping = p.damping_goal;
+  command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
+  command.forward_force_n =
+      speed_force_n(std::max(velocity.x(), -p.orca_reverse_mps), o.forward_speed_mps, p.damping_goal, p);
+  return command;
+}
+
 Eigen::Vector2d orca_preferred_velocity(const ControllerParams& p, const Observation& o) {
   const double c = std::cos(o.yaw_rad);
   const double s = std::sin(o.yaw_rad);
@@ -158,15 +170,8 @@ Command OrcaController::step(const Observation& o) {
       chosen_ = solve_orca(lines_, hard, p.v_max_mps, turned(preferred, slide_side_));
     }
 
-    // Realize the holonomic choice with a box that drives forward and turns.
-    const double speed = chosen_.norm();
-    const double error_rad =
-        speed > kNoDirectionMps ? std::atan2(chosen_.y(), chosen_.x()) : heading_error_rad(o);
-    const double forward = std::max(chosen_.x(), -p.orca_reverse_mps);
-    command.behavior = lines_.empty() ? Behavior::kGoalSeeking : Behavior::kForwardMove;
-    command.linear_damping = p.damping_goal;
-    command.turn_force_n = heading_turn_force_n(error_rad, o.yaw_rate_radps, p);
-    command.forward_force_n = speed_force_n(forward, o.forward_speed_mps, p.damping_goal, p);
+    command = orca_drive(p, o, chosen_);
+    if (!lines_.empty()) command.behavior = Behavior::kForwardMove;
   }
   // Very-Close stays the last word for obstacles (not for neighbours: ORCA's).
   apply_very_close(p, obstacle_rays(o), command);

@@ -55,6 +55,12 @@ class OrcaController : public Controller {
 // goal_tolerance_m.
 Eigen::Vector2d orca_preferred_velocity(const ControllerParams& params, const Observation& o);
 
+// The command that realizes a holonomic velocity (robot frame) with the box,
+// which cannot move sideways: it turns towards the velocity (towards the goal
+// when it is about zero) and drives at its forward part, reversing at most
+// orca_reverse_mps. Behavior kGoalSeeking; the caller names its own.
+Command orca_drive(const ControllerParams& params, const Observation& o, const Eigen::Vector2d& velocity);
+
 // The half-planes of one observation, robot frame: ray caps first (their
 // count in *hard_lines), then one per neighbour (nearest orca_max_neighbours
 // within orca_neighbour_range_m).

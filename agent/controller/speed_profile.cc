@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "agent/controller/way_arcs.h"
+
 namespace fleet::agent {
 namespace {
 
@@ -14,9 +16,7 @@ constexpr double kSame_m = 1e-6;
 
 // Distance from the square hull centred at (x, 0), axis-aligned, to a point.
 double hull_distance_m(double half_m, double x_m, const Eigen::Vector2d& point) {
-  const double dx = std::max(0.0, std::abs(point.x() - x_m) - half_m);
-  const double dy = std::max(0.0, std::abs(point.y()) - half_m);
-  return std::hypot(dx, dy);
+  return distance_to_square(point - Eigen::Vector2d(x_m, 0.0), half_m);
 }
 
 }  // namespace
@@ -73,9 +73,11 @@ SpeedProfile plan_speed_profile(const SpeedProfileQuery& q, const std::vector<Tr
                             speeds - 1);
   touch[static_cast<size_t>(bin_of(0.0)) * speeds + j0] = untouched;
   const int brake = std::max(1, static_cast<int>(q.brake_steps));
+  std::vector<int> next_touch(layer);
+  std::vector<int> next_first(layer);
   for (int k = 1; k <= steps; ++k) {
-    std::vector<int> next_touch(layer, -1);
-    std::vector<int> next_first(layer, -1);
+    std::fill(next_touch.begin(), next_touch.end(), -1);
+    std::fill(next_first.begin(), next_first.end(), -1);
     for (int b = 0; b < bins; ++b) {
       for (int j = 0; j < speeds; ++j) {
         const size_t from = static_cast<size_t>(b) * speeds + j;
