@@ -9,6 +9,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "protocol/bus.h"
 #include "protocol/message_auth.h"
 
 namespace fleet::agent {
@@ -28,7 +29,7 @@ class AgentAuth {
   bool missing_key_for(const lcm::ReceiveBuffer* buffer) const;
 
   template <class Message>
-  void publish(lcm::LCM& lane, const std::string& channel, const Message& msg) {
+  void publish(protocol::Bus& lane, const std::string& channel, const Message& msg) {
     if (!keyed()) {
       lane.publish(channel, &msg);
       return;

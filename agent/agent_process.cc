@@ -21,7 +21,7 @@ class AgentProcess {
   explicit AgentProcess(const AgentOptions& options)
       : options_(options),
         robot_(options.robot_id, options.controller, options.params, options.make),
-        link_(options_, options.robot_id, std::to_string(options.robot_id), [this](lcm::LCM& lcm) {
+        link_(options_, options.robot_id, std::to_string(options.robot_id), [this](protocol::Bus& lcm) {
           lcm.subscribe(protocol::kControlChannel, &AgentProcess::on_control, this);
           lcm.subscribe(protocol::sensors_channel(options_.robot_id), &AgentProcess::on_sensors, this);
         }) {}

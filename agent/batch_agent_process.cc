@@ -25,7 +25,7 @@ class BatchAgentProcess {
         first_(ids.front()),
         robots_(make_robots(options, ids)),
         // Every robot's hello and WELCOME travel on robot first_'s lane.
-        link_(options_, first_, name(), [this](lcm::LCM& lcm) {
+        link_(options_, first_, name(), [this](protocol::Bus& lcm) {
           lcm.subscribe(protocol::kControlChannel, &BatchAgentProcess::on_control, this);
           lcm.subscribe(protocol::sensors_batch_channel(first_), &BatchAgentProcess::on_batch, this);
         }) {}

@@ -12,7 +12,7 @@
 namespace fleet::agent {
 
 RunLink::RunLink(const AgentOptions& options, int lane_robot, std::string name,
-                 std::function<void(lcm::LCM&)> listen)
+                 std::function<void(protocol::Bus&)> listen)
     : options_(options),
       lane_robot_(lane_robot),
       name_(std::move(name)),

@@ -29,7 +29,7 @@ class RunLink {
   // `name`: how the process names itself in its lines ("3", "0-249").
   // `listen(lcm)` subscribes the process's handlers on an instance: the control
   // URL's now, the lane's when it opens.
-  RunLink(const AgentOptions& options, int lane_robot, std::string name, std::function<void(lcm::LCM&)> listen);
+  RunLink(const AgentOptions& options, int lane_robot, std::string name, std::function<void(protocol::Bus&)> listen);
 
   // Until exit() or a stop signal: says hello through send_hellos() while
   // hellos_due() and the backoff allow (once the lane count is known, or after
@@ -72,13 +72,13 @@ class RunLink {
   const AgentOptions& options_;
   int lane_robot_;
   std::string name_;
-  std::function<void(lcm::LCM&)> listen_;
+  std::function<void(protocol::Bus&)> listen_;
   std::string run_id_;
   std::string host_;
   int32_t pid_;
   protocol::LcmGroup lcm_;
-  lcm::LCM* control_{};
-  lcm::LCM* lane_{};        // the robot's lane once known, else the control URL's instance
+  protocol::Bus* control_{};
+  protocol::Bus* lane_{};        // the robot's lane once known, else the control URL's instance
   std::string lane_url_;    // empty: the control URL
   bool lanes_known_{false};
   int32_t lanes_{-1};

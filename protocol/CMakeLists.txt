@@ -11,7 +11,7 @@ fleet_part_include(fleet_message_auth protocol)
 target_link_libraries(fleet_message_auth PUBLIC fleet_protocol_types PRIVATE OpenSSL::Crypto)
 fleet_warnings(fleet_message_auth)
 
-add_library(fleet_protocol STATIC lanes.cc lcm_connection.cc key_file.cc)
+add_library(fleet_protocol STATIC bus.cc lanes.cc lcm_connection.cc key_file.cc udpm_socket.cc udpm_wire.cc)
 fleet_part_include(fleet_protocol protocol)
 target_link_libraries(fleet_protocol PUBLIC fleet_protocol_types fleet_message_auth fleet_lcmtypes PkgConfig::LCM)
 fleet_warnings(fleet_protocol)

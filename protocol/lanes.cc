@@ -36,15 +36,17 @@ std::vector<std::string> LaneLayout::all_urls(const std::string& base) const {
   return urls;
 }
 
-lcm::LCM& LcmGroup::at(const std::string& url) {
+Bus& LcmGroup::at(const std::string& url) {
   for (size_t i = 0; i < urls_.size(); ++i) {
     if (urls_[i] == url) return *instances_[i];
   }
-  instances_.push_back(open_lcm(url));
+  instances_.push_back(std::make_unique<Bus>(url));
   urls_.push_back(url);
   fds_.push_back({instances_.back()->getFileno(), POLLIN, 0});
   return *instances_.back();
 }
+
+int LcmGroup::wait(int timeout_ms) { return poll(fds_.data(), fds_.size(), timeout_ms); }
 
 int LcmGroup::handle_timeout(int timeout_ms) {
   const int ready = poll(fds_.data(), fds_.size(), timeout_ms);

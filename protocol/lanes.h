@@ -8,7 +8,9 @@
 // so an agent hears only the control lane and its own robot's lane.
 // lanes = 0 keeps everything on the one URL.
 //
-// File descriptors: LCM 1.3.1's udpm provider waits in select(), which cannot
+// File descriptors: a udpm URL is read by protocol/udpm_socket.h with poll()
+// (two descriptors, no ceiling). The limits below are for LCM's own provider
+// (FLEET_LCM_PROVIDER=lcm, protocol/bus.h): LCM 1.3.1's udpm provider waits in select(), which cannot
 // watch a descriptor >= FD_SETSIZE (1024; glibc aborts "bit out of range"), in
 // its receive thread and in lcm_handle_timeout. Descriptors are handed out
 // lowest first, so a process stays safe while it holds fewer than FD_SETSIZE.
@@ -23,13 +25,15 @@
 
 #include <poll.h>
 
-#include <lcm/lcm-cpp.hpp>
+#include "protocol/bus.h"
 
 namespace fleet::protocol {
 
 // Measured on LCM 1.3.1 (tests/protocol/lanes_test.cc): its notify pipe (2),
 // send socket, receive socket and receive thread's pipe (2).
 inline constexpr int kFdsPerUdpmInstance = 6;
+// A udpm URL read without LCM's thread: its receive and send sockets.
+inline constexpr int kFdsPerDirectUdpm = 2;
 // The rest of a process: stdio, the log, the ready file, what libraries open.
 inline constexpr int kFdsReserved = 64;
 // Robot lanes the world and the logger may hold (control and world lanes
@@ -57,19 +61,22 @@ struct LaneLayout {
   std::vector<std::string> all_urls(const std::string& base) const;
 };
 
-// Several LCM instances handled as one: poll() over their file descriptors.
+// Several LCM URLs handled as one: poll() over their file descriptors.
 class LcmGroup {
  public:
-  // Opens (or reuses, for a URL already open) the instance for `url`.
-  lcm::LCM& at(const std::string& url);
+  // Opens (or reuses, for a URL already open) the bus for `url`.
+  Bus& at(const std::string& url);
   // Waits up to timeout_ms for a message on any instance and handles every
   // instance that has one; returns how many were handled, -1 on error. Always
   // poll(), never lcm_handle_timeout's select().
   int handle_timeout(int timeout_ms);
+  // Waits up to timeout_ms until some instance has a message, handling none;
+  // returns how many have one, -1 on error.
+  int wait(int timeout_ms);
 
  private:
   std::vector<std::string> urls_;
-  std::vector<std::unique_ptr<lcm::LCM>> instances_;
+  std::vector<std::unique_ptr<Bus>> instances_;
   std::vector<pollfd> fds_;  // one per instance, kept so polling allocates nothing
 };
 

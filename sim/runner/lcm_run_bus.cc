@@ -23,7 +23,7 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
     : auth_(std::move(auth)) {
   control_ = &lcm_.at(layout.control_url(base_url));
   world_lane_ = &lcm_.at(layout.world_url(base_url));
-  auto hear_hellos = [this](lcm::LCM* lane) {
+  auto hear_hellos = [this](protocol::Bus* lane) {
     hello_lanes_.push_back(std::make_unique<HelloLane>(HelloLane{this, lane}));
     lane->subscribeFunction(protocol::kHelloChannel, &LcmRunBus::on_hello_at, hello_lanes_.back().get());
   };
@@ -45,7 +45,7 @@ LcmRunBus::LcmRunBus(const std::string& base_url, const protocol::LaneLayout& la
 }
 
 template <class Message>
-void LcmRunBus::send(lcm::LCM* lane, const std::string& channel, const Message& msg) {
+void LcmRunBus::send(protocol::Bus* lane, const std::string& channel, const Message& msg) {
   if (!auth_.enabled()) {
     lane->publish(channel, &msg);
     return;
@@ -116,7 +116,7 @@ void LcmRunBus::on_hello_at(const lcm::ReceiveBuffer* buffer, const std::string&
   at->bus->on_hello(buffer, channel, at->lane);
 }
 
-void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, lcm::LCM* lane) {
+void LcmRunBus::on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, protocol::Bus* lane) {
   if (inbox_ == nullptr) return;
   const int size = verified_size(buffer, channel);
   if (size < 0) return;

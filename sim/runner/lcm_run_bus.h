@@ -42,25 +42,25 @@ class LcmRunBus : public RunBus {
  private:
   struct HelloLane {
     LcmRunBus* bus;
-    lcm::LCM* lane;
+    protocol::Bus* lane;
   };
   static void on_hello_at(const lcm::ReceiveBuffer* buffer, const std::string& channel, HelloLane* at);
-  void on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, lcm::LCM* lane);
+  void on_hello(const lcm::ReceiveBuffer* buffer, const std::string& channel, protocol::Bus* lane);
   void on_command(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void on_command_batch(const lcm::ReceiveBuffer* buffer, const std::string& channel);
   void flush_batches();
   template <class Message>
-  void send(lcm::LCM* lane, const std::string& channel, const Message& msg);
+  void send(protocol::Bus* lane, const std::string& channel, const Message& msg);
   // The size of the message's own bytes, or -1 (counted) when its signature is bad.
   int verified_size(const lcm::ReceiveBuffer* buffer, const std::string& channel);
 
   protocol::LcmGroup lcm_;
-  lcm::LCM* control_{};                // hello, control, events
-  lcm::LCM* world_lane_{};             // FLEET_WORLD
-  std::vector<lcm::LCM*> robot_lane_;  // by robot id: its sensors and commands
+  protocol::Bus* control_{};                // hello, control, events
+  protocol::Bus* world_lane_{};             // FLEET_WORLD
+  std::vector<protocol::Bus*> robot_lane_;  // by robot id: its sensors and commands
   RunInbox* inbox_{};                  // set while waiting
   std::vector<std::unique_ptr<HelloLane>> hello_lanes_;  // the subscriptions' contexts
-  lcm::LCM* answer_lane_{};            // while a hello is handled: where it came in
+  protocol::Bus* answer_lane_{};            // while a hello is handled: where it came in
   // Batched agents (hello_t.batch_*): robot id -> its batch's first robot, -1 for none;
   // the sensor messages of a batch wait here for the next wait() and go as one message.
   std::vector<int> batch_of_;

@@ -55,7 +55,7 @@ TEST(Limits, ALoggerRecordingTheMostLanesKeepsEveryDescriptorUnderFdSetsize) {
                dir + "/logger.log");
   ASSERT_TRUE(wait_for_file(ready, 30.0)) << read_file(dir + "/logger.log");
   const Fds fds = fds_of(logger.pid());
-  EXPECT_GE(fds.count, protocol::kFdsPerUdpmInstance * kInstancesAtTheMostLanes);
+  EXPECT_GE(fds.count, protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes);
   EXPECT_LE(fds.count, protocol::busiest_process_fds(protocol::kMaxLanes));
   EXPECT_LT(fds.highest, FD_SETSIZE);
   logger.signal_group(SIGINT);
@@ -69,8 +69,8 @@ TEST(Limits, AWorldWithTheMostLanesKeepsEveryDescriptorUnderFdSetsize) {
              std::to_string(2 * protocol::kMaxLanes), "--lcm-url", unique_lcm_url(), "--lanes",
              std::to_string(protocol::kMaxLanes), "--hello-timeout", "30"},
             dir + "/sim.log");
-  const Fds fds = wait_for_fds(sim.pid(), protocol::kFdsPerUdpmInstance * kInstancesAtTheMostLanes, 30.0);
-  EXPECT_GE(fds.count, protocol::kFdsPerUdpmInstance * kInstancesAtTheMostLanes) << read_file(dir + "/sim.log");
+  const Fds fds = wait_for_fds(sim.pid(), protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes, 30.0);
+  EXPECT_GE(fds.count, protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes) << read_file(dir + "/sim.log");
   EXPECT_LE(fds.count, protocol::busiest_process_fds(protocol::kMaxLanes));
   EXPECT_LT(fds.highest, FD_SETSIZE);
   sim.terminate();

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -71,7 +72,14 @@ struct Sink {
   void on(const lcm::ReceiveBuffer*, const std::string&) {}
 };
 
+// LCM's own provider for every URL while it lives (protocol/bus.h).
+struct LcmProvider {
+  LcmProvider() { setenv("FLEET_LCM_PROVIDER", "lcm", 1); }
+  ~LcmProvider() { unsetenv("FLEET_LCM_PROVIDER"); }
+};
+
 TEST(LaneFds, OneSubscribedUdpmInstanceHoldsKFdsPerUdpmInstance) {
+  const LcmProvider lcm_provider;
   const size_t before = open_fds().size();
   LcmGroup group;
   Sink sink;
@@ -80,7 +88,16 @@ TEST(LaneFds, OneSubscribedUdpmInstanceHoldsKFdsPerUdpmInstance) {
       << "LCM's udpm provider changed: update kFdsPerUdpmInstance and kMaxLanes (protocol/lanes.h)";
 }
 
+TEST(LaneFds, AUdpmUrlReadWithoutLcmsThreadHoldsTwo) {
+  const size_t before = open_fds().size();
+  LcmGroup group;
+  Sink sink;
+  group.at(private_url()).subscribe(".*", &Sink::on, &sink);
+  EXPECT_EQ(open_fds().size() - before, static_cast<size_t>(kFdsPerDirectUdpm));
+}
+
 TEST(LaneFds, TheWorldsAndTheLoggersInstancesAtTheMostLanesStayUnderFdSetsize) {
+  const LcmProvider lcm_provider;
   const size_t before = open_fds().size();
   LcmGroup group;
   Sink sink;

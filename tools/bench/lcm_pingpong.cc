@@ -6,8 +6,12 @@
 //
 //   parent --BENCH_PING--> echo child --BENCH_PONG--> parent   (tick = sequence)
 //
+// The transport is the processes' own (protocol/bus.h): a udpm URL is read
+// without LCM's receive thread unless FLEET_LCM_PROVIDER=lcm.
+//
 // The handshake is part of the protocol: the parent re-sends ping 0 until the
 // first pong arrives, so no sleep waits for the child to subscribe.
+#include <poll.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,7 +34,7 @@
 #include "common/cli.h"
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
-#include "protocol/lcm_connection.h"
+#include "protocol/bus.h"
 #include "protocol/sensor_layout.h"
 
 namespace {
@@ -62,9 +66,17 @@ fleet::robot_sensors_t make_sensor_message() {
   return msg;
 }
 
+// Waits up to timeout_ms for a message and handles what came: 1, 0 on timeout, -1 on failure.
+int handle_within(fleet::protocol::Bus& bus, int timeout_ms) {
+  pollfd p{bus.getFileno(), POLLIN, 0};
+  const int ready = poll(&p, 1, timeout_ms);
+  if (ready <= 0) return ready;
+  return bus.handle() == 0 ? 1 : -1;
+}
+
 class Echo {
  public:
-  explicit Echo(lcm::LCM* lcm) : lcm_(lcm) {}
+  explicit Echo(fleet::protocol::Bus* lcm) : lcm_(lcm) {}
   void on_ping(const lcm::ReceiveBuffer* buffer, const std::string&) {
     lcm_->publish(kPongChannel, buffer->data, buffer->data_size);
   }
@@ -72,25 +84,25 @@ class Echo {
   bool stopped() const { return stop_; }
 
  private:
-  lcm::LCM* lcm_;
+  fleet::protocol::Bus* lcm_;
   bool stop_{};
 };
 
 // The child: echoes until told to stop, signalled, or orphaned.
 int run_echo(const std::string& url, pid_t parent) {
-  auto lcm = fleet::protocol::open_lcm(url);
+  auto lcm = std::make_unique<fleet::protocol::Bus>(url);
   Echo echo(lcm.get());
   lcm->subscribe(kPingChannel, &Echo::on_ping, &echo);
   lcm->subscribe(kStopChannel, &Echo::on_stop, &echo);
   while (!echo.stopped() && !fleet::common::stop_requested() && getppid() == parent) {
-    if (lcm->handleTimeout(100) < 0) return 1;
+    if (handle_within(*lcm, 100) < 0) return 1;
   }
   return 0;
 }
 
 class Pinger {
  public:
-  Pinger(lcm::LCM* lcm, fleet::robot_sensors_t msg) : lcm_(lcm), msg_(std::move(msg)) {
+  Pinger(fleet::protocol::Bus* lcm, fleet::robot_sensors_t msg) : lcm_(lcm), msg_(std::move(msg)) {
     lcm_->subscribe(kPongChannel, &Pinger::on_pong, this);
   }
 
@@ -103,7 +115,7 @@ class Pinger {
     int silent = 0;
     while (!answered_) {
       if (fleet::common::stop_requested()) throw std::runtime_error("interrupted");
-      const int handled = lcm_->handleTimeout(kResendAfterMs);
+      const int handled = handle_within(*lcm_, kResendAfterMs);
       if (handled < 0) throw std::runtime_error("LCM receive failed");
       if (handled == 0 && !answered_) {
         if (++silent > kGiveUpAfterResends) {
@@ -128,7 +140,7 @@ class Pinger {
   int64_t resends() const { return resends_; }
 
  private:
-  lcm::LCM* lcm_;
+  fleet::protocol::Bus* lcm_;
   fleet::robot_sensors_t msg_;
   bool answered_{};
   int64_t resends_{};
@@ -141,11 +153,11 @@ double percentile_us(std::vector<int64_t> sorted, double fraction) {
 }
 
 // Stops the echo child: a stop message, then SIGTERM if it has not exited.
-void stop_child(lcm::LCM* lcm, pid_t child) {
+void stop_child(fleet::protocol::Bus* lcm, pid_t child) {
   fleet::robot_sensors_t stop{};
   for (int attempt = 0; attempt < 20; ++attempt) {
     lcm->publish(kStopChannel, &stop);
-    lcm->handleTimeout(50);
+    handle_within(*lcm, 50);
     int status = 0;
     if (waitpid(child, &status, WNOHANG) == child) return;
   }
@@ -155,7 +167,7 @@ void stop_child(lcm::LCM* lcm, pid_t child) {
 }
 
 int measure(const std::string& url, pid_t child, long long count, long long warmup) {
-  auto lcm = fleet::protocol::open_lcm(url);
+  auto lcm = std::make_unique<fleet::protocol::Bus>(url);
   Pinger pinger(lcm.get(), make_sensor_message());
   std::vector<int64_t> times_us;
   times_us.reserve(static_cast<size_t>(count));
@@ -198,7 +210,7 @@ int do_main(int argc, char** argv) {
   app.add_option("--warmup", warmup, "untimed round trips first")->type_name("N")->check(fleet::common::at_least(0));
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
 
-  fleet::protocol::open_lcm(url);  // a bad URL fails here once, not in both processes
+  fleet::protocol::Bus check(url);  // a bad URL fails here once, not in both processes
   fleet::common::install_stop_handlers();
   const pid_t parent = getpid();
   std::fflush(stdout);

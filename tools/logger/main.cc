@@ -4,13 +4,14 @@
 // subscription queue of 30 messages and drops messages when a lockstep world
 // publishes in bursts faster than it is scheduled; here the queue is
 // unbounded and the kernel receive buffer is the URL's recv_buf_size.
-#include <poll.h>
-
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <fleet/fleet_event_t.hpp>
@@ -40,6 +41,7 @@ struct Flags {
   bool until_run_end{false};
   double idle_exit_s{5.0};
   double flush_ms{100.0};
+  double batch_ms{2.0};
 };
 
 void declare_flags(CLI::App& app, Flags& f) {
@@ -65,6 +67,10 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "0 = never) [s]")
       ->type_name("SEC");
   app.add_option("--flush-ms", f.flush_ms, "flush the file this often [ms]")->type_name("MS");
+  app.add_option("--batch-ms", f.batch_ms,
+                 "after the first message of a burst, wait this long and read the burst at once (fewer wakeups; "
+                 "the kernel's timestamps keep each message's arrival time) [ms]")
+      ->type_name("MS")->check(fleet::common::within(0.0, 100.0));
 }
 
 struct Recorder {
@@ -81,31 +87,78 @@ struct Recorder {
   void flush() {
     if (!write_failed() && std::fflush(log->f) != 0) failed(errno);
   }
-};
-
-void on_message(const lcm_recv_buf_t* buffer, const char* channel, void* user) {
-  auto* recorder = static_cast<Recorder*>(user);
-  lcm_eventlog_event_t event{};
-  event.eventnum = recorder->events;
-  event.timestamp = buffer->recv_utime;
-  event.channellen = static_cast<int32_t>(std::strlen(channel));
-  event.datalen = static_cast<int32_t>(buffer->data_size);
-  event.channel = const_cast<char*>(channel);
-  event.data = buffer->data;
-  if (recorder->write_failed()) return;
-  if (lcm_eventlog_write_event(recorder->log, &event) != 0) {
-    recorder->failed(errno);
-    return;
-  }
-  ++recorder->events;
-  if (std::strcmp(channel, "FLEET_EVENTS") == 0) {
-    fleet::fleet_event_t msg;
-    if (msg.decode(buffer->data, 0, static_cast<int>(buffer->data_size)) > 0 &&
-        msg.kind == fleet::fleet_event_t::RUN_END) {
-      recorder->run_end_seen = true;
+  void write(const std::string& channel, const std::vector<uint8_t>& data, int64_t recv_utime) {
+    if (write_failed()) return;
+    lcm_eventlog_event_t event{};
+    event.eventnum = events;
+    event.timestamp = recv_utime;
+    event.channellen = static_cast<int32_t>(channel.size());
+    event.datalen = static_cast<int32_t>(data.size());
+    event.channel = const_cast<char*>(channel.c_str());
+    event.data = const_cast<uint8_t*>(data.data());
+    if (lcm_eventlog_write_event(log, &event) != 0) {
+      failed(errno);
+      return;
+    }
+    ++events;
+    if (channel == "FLEET_EVENTS") {
+      fleet::fleet_event_t msg;
+      if (msg.decode(data.data(), 0, static_cast<int>(data.size())) > 0 &&
+          msg.kind == fleet::fleet_event_t::RUN_END) {
+        run_end_seen = true;
+      }
     }
   }
-}
+};
+
+// Messages read from every lane, written in the order they arrived. The lanes
+// are separate sockets read one after the other, so a message is held until
+// every lane has been read past its arrival time (the kernel's timestamps).
+class ArrivalOrder {
+ public:
+  void add(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
+    Held& held = next_slot();
+    held.channel = channel;
+    const auto* bytes = static_cast<const uint8_t*>(buffer->data);
+    held.data.assign(bytes, bytes + buffer->data_size);
+    held.recv_utime = buffer->recv_utime;
+  }
+  // Writes what arrived before `read_from_utime` (every lane was read after it),
+  // or everything; returns how many it wrote.
+  size_t write_before(int64_t read_from_utime, Recorder& recorder, bool everything = false) {
+    order_.clear();
+    for (size_t i = 0; i < used_; ++i) order_.push_back(i);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [this](size_t a, size_t b) { return held_[a].recv_utime < held_[b].recv_utime; });
+    size_t written = 0;
+    for (size_t i : order_) {
+      if (!everything && held_[i].recv_utime >= read_from_utime) break;
+      recorder.write(held_[i].channel, held_[i].data, held_[i].recv_utime);
+      ++written;
+    }
+    // Keep the rest, in arrival order, at the front.
+    std::vector<Held> rest;
+    for (size_t k = written; k < order_.size(); ++k) rest.push_back(std::move(held_[order_[k]]));
+    for (size_t k = 0; k < rest.size(); ++k) held_[k] = std::move(rest[k]);
+    used_ = rest.size();
+    return written;
+  }
+  bool empty() const { return used_ == 0; }
+
+ private:
+  struct Held {
+    std::string channel;
+    std::vector<uint8_t> data;
+    int64_t recv_utime{};
+  };
+  Held& next_slot() {
+    if (used_ == held_.size()) held_.emplace_back();
+    return held_[used_++];
+  }
+  std::vector<Held> held_;  // [0, used_) hold messages; the rest keep their buffers for reuse
+  size_t used_{0};
+  std::vector<size_t> order_;
+};
 
 int do_main(int argc, char** argv) {
   Flags flags;
@@ -122,38 +175,31 @@ int do_main(int argc, char** argv) {
     return 1;
   }
   const fleet::protocol::LaneLayout layout{flags.lanes};
-  std::vector<lcm_t*> lcms;
-  std::vector<pollfd> fds;
-  for (const std::string& lane : layout.all_urls(flags.lcm_url)) {
-    lcm_t* lcm = lcm_create(lane.c_str());
-    if (lcm == nullptr) {
-      std::fprintf(stderr, "fleet-logger: cannot open LCM on '%s'\n", lane.c_str());
-      for (lcm_t* open : lcms) lcm_destroy(open);
-      lcm_eventlog_destroy(recorder.log);
-      return 1;
+  fleet::protocol::LcmGroup lanes;
+  ArrivalOrder arrived;
+  try {
+    for (const std::string& lane : layout.all_urls(flags.lcm_url)) {
+      lanes.at(lane).subscribe_handler(
+          flags.channel, [&arrived](const lcm::ReceiveBuffer* b, const std::string& c) { arrived.add(b, c); });
     }
-    lcm_subscription_t* subscription =
-        lcm_subscribe(lcm, flags.channel.c_str(), &on_message, &recorder);
-    if (subscription == nullptr) {  // e.g. the port is taken by a socket that did not allow sharing
-      std::fprintf(stderr, "fleet-logger: cannot subscribe on '%s'\n", lane.c_str());
-      lcm_destroy(lcm);
-      for (lcm_t* open : lcms) lcm_destroy(open);
-      lcm_eventlog_destroy(recorder.log);
-      return 1;
-    }
-    lcm_subscription_set_queue_capacity(subscription, 0);  // 0: unbounded, never drop
-    lcms.push_back(lcm);
-    fds.push_back({lcm_get_fileno(lcm), POLLIN, 0});
+  } catch (const std::exception& error) {  // a bad URL, a port taken by a socket that does not share it
+    std::fprintf(stderr, "fleet-logger: %s\n", error.what());
+    lcm_eventlog_destroy(recorder.log);
+    return 1;
   }
-  // Waits up to timeout_ms on every lane; handles each lane that has a message.
-  const auto handle_timeout = [&lcms, &fds](int timeout_ms) {
-    const int ready = poll(fds.data(), fds.size(), timeout_ms);
+  const int64_t batch_us = static_cast<int64_t>(flags.batch_ms * 1000.0);
+  // Waits up to timeout_ms for a message on any lane, lets a batch gather, reads
+  // every lane and writes what every lane was read past; returns how many
+  // messages it wrote, -1 on error.
+  const auto record = [&](int timeout_ms) {
+    const int ready = lanes.wait(timeout_ms);
     if (ready <= 0) return ready;
-    int handled = 0;
-    for (size_t i = 0; i < fds.size(); ++i) {
-      if ((fds[i].revents & POLLIN) != 0 && lcm_handle(lcms[i]) == 0) ++handled;
-    }
-    return handled;
+    // A lockstep tick sends a burst: reading it in one go wakes the logger once
+    // per burst instead of once per datagram (the kernel keeps them meanwhile).
+    if (batch_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(batch_us));
+    const int64_t read_from = fleet::common::epoch_us();
+    if (lanes.handle_timeout(0) < 0) return -1;
+    return static_cast<int>(arrived.write_before(read_from, recorder));
   };
   fleet::common::install_stop_handlers();
   if (const std::string* ready = flags.ready_file.empty() ? nullptr : &flags.ready_file) {
@@ -162,7 +208,6 @@ int do_main(int argc, char** argv) {
     if (f == nullptr || std::fclose(f) != 0) {
       std::fprintf(stderr, "fleet-logger: cannot write the ready file %s: %s\n", ready->c_str(),
                    std::strerror(errno));
-      for (lcm_t* lcm : lcms) lcm_destroy(lcm);
       lcm_eventlog_destroy(recorder.log);
       return 1;
     }
@@ -173,7 +218,7 @@ int do_main(int argc, char** argv) {
   int64_t next_flush_us = fleet::common::monotonic_us() + flush_us;
   int64_t last_message_us = 0;
   while (!fleet::common::stop_requested() && !recorder.write_failed()) {
-    const int got = handle_timeout(recorder.run_end_seen ? 200 : 50);
+    const int got = record(recorder.run_end_seen ? 200 : 50);
     if (got == 0 && until_run_end && recorder.run_end_seen) break;  // quiet after the end
     if (got < 0) break;
     const int64_t now = fleet::common::monotonic_us();
@@ -188,10 +233,10 @@ int do_main(int argc, char** argv) {
     }
   }
   // Take what is already queued before closing.
-  while (!recorder.write_failed() && handle_timeout(0) > 0) {
+  while (!recorder.write_failed() && lanes.handle_timeout(0) > 0) {
   }
+  arrived.write_before(0, recorder, true);
   recorder.flush();
-  for (lcm_t* lcm : lcms) lcm_destroy(lcm);
   lcm_eventlog_destroy(recorder.log);
   if (recorder.write_failed()) {
     std::fprintf(stderr, "fleet-logger: %s: %s\n", path.c_str(), std::strerror(recorder.write_errno));
