@@ -13,17 +13,17 @@ void call_handler(const lcm::ReceiveBuffer* buffer, const std::string& channel, 
   (*handler)(buffer, channel);
 }
 
-bool lcm_forced() {
+}  // namespace
+
+bool lcm_provider_forced() {
   const char* provider = std::getenv("FLEET_LCM_PROVIDER");
   return provider != nullptr && std::strcmp(provider, "lcm") == 0;
 }
 
-}  // namespace
-
 Bus::Bus(const std::string& url) {
   std::optional<UdpmAddress> address;
   try {
-    address = lcm_forced() ? std::nullopt : parse_udpm_url(url);
+    address = lcm_provider_forced() ? std::nullopt : parse_udpm_url(url);
   } catch (const std::invalid_argument& error) {
     throw std::runtime_error(std::string("cannot open LCM: ") + error.what());
   }

@@ -19,6 +19,9 @@
 
 namespace fleet::protocol {
 
+// Whether the environment hands every URL to LCM's own provider (FLEET_LCM_PROVIDER=lcm).
+bool lcm_provider_forced();
+
 class Bus {
  public:
   using Handler = std::function<void(const lcm::ReceiveBuffer*, const std::string&)>;

@@ -27,6 +27,12 @@ std::string lane_url(const std::string& base_url, int offset) {
   return scheme + host + ":" + std::to_string(port + offset) + rest;
 }
 
+int max_lanes() { return lcm_provider_forced() ? kMaxLanesLcmProvider : kMaxLanes; }
+
+int fds_per_url() { return lcm_provider_forced() ? kFdsPerUdpmInstance : kFdsPerDirectUdpm; }
+
+int busiest_process_fds(int lanes) { return kFdsReserved + fds_per_url() * (lanes > 0 ? lanes + 2 : 1); }
+
 std::vector<std::string> LaneLayout::all_urls(const std::string& base) const {
   std::vector<std::string> urls{control_url(base)};
   if (lanes > 0) {

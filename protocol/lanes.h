@@ -8,15 +8,15 @@
 // so an agent hears only the control lane and its own robot's lane.
 // lanes = 0 keeps everything on the one URL.
 //
-// File descriptors: a udpm URL is read by protocol/udpm_socket.h with poll()
-// (two descriptors, no ceiling). The limits below are for LCM's own provider
-// (FLEET_LCM_PROVIDER=lcm, protocol/bus.h): LCM 1.3.1's udpm provider waits in select(), which cannot
-// watch a descriptor >= FD_SETSIZE (1024; glibc aborts "bit out of range"), in
-// its receive thread and in lcm_handle_timeout. Descriptors are handed out
-// lowest first, so a process stays safe while it holds fewer than FD_SETSIZE.
-// The world and the logger hold one instance per lane: kMaxLanes keeps them
-// there; above kMaxLanes robots several robots share a lane (tools/fleet run
-// --lanes auto).
+// File descriptors: the world and the logger hold one URL per lane. A udpm URL
+// is read by protocol/udpm_socket.h with poll(): two descriptors and no
+// ceiling but RLIMIT_NOFILE, so up to kMaxLanes (1024) robots have a lane of
+// their own. LCM's own provider (FLEET_LCM_PROVIDER=lcm, protocol/bus.h) waits
+// in select(), which cannot watch a descriptor >= FD_SETSIZE (1024; glibc
+// aborts "bit out of range"), in its receive thread and in lcm_handle_timeout;
+// descriptors are handed out lowest first, so there kMaxLanesLcmProvider keeps
+// the process under it. Above the cap several robots share a lane
+// (tools/fleet run --lanes auto).
 #pragma once
 
 #include <memory>
@@ -37,13 +37,16 @@ inline constexpr int kFdsPerDirectUdpm = 2;
 // The rest of a process: stdio, the log, the ready file, what libraries open.
 inline constexpr int kFdsReserved = 64;
 // Robot lanes the world and the logger may hold (control and world lanes
-// extra): (128 + 2) * 6 + 64 = 844 descriptors, under FD_SETSIZE with margin.
-inline constexpr int kMaxLanes = 128;
+// extra): (1024 + 2) * 2 + 64 = 2116 descriptors, or with LCM's provider
+// (128 + 2) * 6 + 64 = 844, under FD_SETSIZE with margin.
+inline constexpr int kMaxLanes = 1024;
+inline constexpr int kMaxLanesLcmProvider = 128;
 
+// The cap for this process's provider, and the descriptors one URL holds.
+int max_lanes();
+int fds_per_url();
 // Descriptors the busiest process of a run (world, logger) holds with `lanes`.
-constexpr int busiest_process_fds(int lanes) {
-  return kFdsReserved + kFdsPerUdpmInstance * (lanes > 0 ? lanes + 2 : 1);
-}
+int busiest_process_fds(int lanes);
 
 // The URL of lane `offset` (added to the port of a udpm URL); other providers
 // (memq, file) have no ports and get the base URL back.

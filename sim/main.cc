@@ -11,6 +11,7 @@
 
 #include "bench/world_alone.h"
 #include "common/cli.h"
+#include "common/open_files.h"
 #include "common/process_stats.h"
 #include "common/thread_pool.h"
 #include "common/stop_flag.h"
@@ -79,8 +80,10 @@ void declare_flags(CLI::App& app, Flags& f) {
                  "spread the robots' sensor and command channels over K more UDP ports after the URL's "
                  "(FLEET_WORLD on port+1), so an agent hears only its robot's traffic (0: everything on the "
                  "one URL; above K robots several share a lane); each WELCOME names the robot's lane; at most " +
-                     std::to_string(fleet::protocol::kMaxLanes) + ", which keeps every LCM descriptor under FD_SETSIZE")
-      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::kMaxLanes));
+                     std::to_string(fleet::protocol::max_lanes()) + " (" +
+                     std::to_string(fleet::protocol::kMaxLanesLcmProvider) +
+                     " with FLEET_LCM_PROVIDER=lcm, which keeps LCM's descriptors under FD_SETSIZE)")
+      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::max_lanes()));
   app.add_option("--run-id", f.process.run_id, "run id every message carries (empty: random)")->type_name("ID");
   app.add_option("--auth-key", f.auth_key,
                  "sign every message and accept only signed ones, with the secret in FILE (hex or raw, at least 32 "
@@ -257,6 +260,8 @@ int do_main(int argc, char** argv) {
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
 
   if (!flags.list_scenarios.empty()) return list_scenarios(flags.list_scenarios);
+  fleet::common::require_open_files(fleet::protocol::busiest_process_fds(flags.process.lanes),
+                                    "--lanes " + std::to_string(flags.process.lanes));
   if (flags.scenario.empty()) throw fleet::common::FlagError("--scenario FILE is required (see --help)");
   if (!flags.auth_key.empty()) {
     if (flags.inproc || flags.bench) {

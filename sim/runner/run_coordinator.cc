@@ -288,7 +288,11 @@ void RunCoordinator::lockstep_exchange() {
   if (retry_base_us_ == 0) retry_base_us_ = retry_us;
   int64_t retry_gap_us = retry_base_us_;
   int64_t last_resend_gap_us = 0;  // the gap that elapsed before the latest re-send
-  int64_t next_retry_us = start_us + retry_gap_us;
+  // The gap runs from when the last sensor message went out (at 1000 robots
+  // sending them takes longer than a gap), and a re-send needs a wait for
+  // commands in between: what queued meanwhile is read before anything goes again.
+  int64_t next_retry_us = clock_.now_us() + retry_gap_us;
+  bool waited = false;
   size_t still_waiting = waiting.size();
   while (true) {
     waiting.erase(std::remove_if(waiting.begin(), waiting.end(),
@@ -308,7 +312,8 @@ void RunCoordinator::lockstep_exchange() {
       for (int id : waiting) miss_deadline(id, now);
       break;
     }
-    if (now >= next_retry_us) {
+    if (now >= next_retry_us && waited) {
+      waited = false;
       for (int id : waiting) publish_sensors(id);
       resent_sensors_ += static_cast<int64_t>(waiting.size());
       last_resend_gap_us = retry_gap_us;
@@ -318,6 +323,7 @@ void RunCoordinator::lockstep_exchange() {
     maybe_heartbeat(now);
     const int64_t wait_us = std::max<int64_t>(0, std::min(next_retry_us, deadline_us) - now);
     bus_.wait(static_cast<int>(std::max<int64_t>(1, wait_us / 1000)), *this);
+    waited = true;
   }
   if (timed) {
     const int64_t exchange_us = clock_.now_us() - start_us;

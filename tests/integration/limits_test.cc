@@ -1,7 +1,9 @@
 // fleet-logger and fleet-sim at their limits, as real processes: the most
-// lanes keep every descriptor LCM's select() sees under FD_SETSIZE, and a
-// full disk ends the recording with the path and the cause in one line.
+// lanes hold the descriptors counted for them (and, with LCM's provider, keep
+// every one LCM's select() sees under FD_SETSIZE), a too low open-file limit
+// and a full disk end the process with the cause in one line.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/select.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
+#include "protocol/bus.h"
 #include "protocol/lanes.h"
 #include "tests/integration/fleet_run.h"
 
@@ -45,46 +48,95 @@ Fds wait_for_fds(pid_t pid, int count, double timeout_s) {
   return fds;
 }
 
-constexpr int kInstancesAtTheMostLanes = protocol::kMaxLanes + 2;  // control and world lanes too
+// LCM's own provider for every process started while it lives (protocol/bus.h).
+struct LcmProvider {
+  LcmProvider() { setenv("FLEET_LCM_PROVIDER", "lcm", 1); }
+  ~LcmProvider() { unsetenv("FLEET_LCM_PROVIDER"); }
+};
 
-TEST(Limits, ALoggerRecordingTheMostLanesKeepsEveryDescriptorUnderFdSetsize) {
-  const std::string dir = fresh_dir("limits_logger_lanes");
+bool hard_limit_allows(int fds) {
+  rlimit limit{};
+  return getrlimit(RLIMIT_NOFILE, &limit) == 0 &&
+         (limit.rlim_max == RLIM_INFINITY || limit.rlim_max >= static_cast<rlim_t>(fds));
+}
+
+// fleet-logger recording `lanes` lanes: every URL open, no more than counted.
+void expect_logger_holds_its_lanes(int lanes, const std::string& name) {
+  const std::string dir = fresh_dir(name);
   const std::string ready = dir + "/ready";
-  Child logger({logger_binary(), "--lcm-url", unique_lcm_url(), "--lanes", std::to_string(protocol::kMaxLanes),
-                "--ready-file", ready, dir + "/run.lcmlog"},
+  Child logger({logger_binary(), "--lcm-url", unique_lcm_url(), "--lanes", std::to_string(lanes), "--ready-file",
+                ready, dir + "/run.lcmlog"},
                dir + "/logger.log");
   ASSERT_TRUE(wait_for_file(ready, 30.0)) << read_file(dir + "/logger.log");
   const Fds fds = fds_of(logger.pid());
-  EXPECT_GE(fds.count, protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes);
-  EXPECT_LE(fds.count, protocol::busiest_process_fds(protocol::kMaxLanes));
-  EXPECT_LT(fds.highest, FD_SETSIZE);
+  EXPECT_GE(fds.count, protocol::fds_per_url() * (lanes + 2));
+  EXPECT_LE(fds.count, protocol::busiest_process_fds(lanes));
+  if (protocol::lcm_provider_forced()) {
+    EXPECT_LT(fds.highest, FD_SETSIZE) << "LCM's select() would abort";
+  }
   logger.signal_group(SIGINT);
   EXPECT_EQ(logger.wait_for(10.0).value_or(-1), 0) << read_file(dir + "/logger.log");
 }
 
-TEST(Limits, AWorldWithTheMostLanesKeepsEveryDescriptorUnderFdSetsize) {
-  const std::string dir = fresh_dir("limits_world_lanes");
-  // The world opens the lanes its robots use: two robots on every lane.
-  Child sim({sim_binary(), "--scenario", scenario_file("thesis_arena_fleet"), "--agents",
-             std::to_string(2 * protocol::kMaxLanes), "--lcm-url", unique_lcm_url(), "--lanes",
-             std::to_string(protocol::kMaxLanes), "--hello-timeout", "30"},
+// fleet-sim with a robot on every one of `lanes` lanes: every lane open.
+void expect_world_holds_its_lanes(int lanes, const std::string& name) {
+  const std::string dir = fresh_dir(name);
+  Child sim({sim_binary(), "--scenario", scenario_file("thesis_arena_fleet"), "--agents", std::to_string(lanes),
+             "--lcm-url", unique_lcm_url(), "--lanes", std::to_string(lanes), "--hello-timeout", "30"},
             dir + "/sim.log");
-  const Fds fds = wait_for_fds(sim.pid(), protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes, 30.0);
-  EXPECT_GE(fds.count, protocol::kFdsPerDirectUdpm * kInstancesAtTheMostLanes) << read_file(dir + "/sim.log");
-  EXPECT_LE(fds.count, protocol::busiest_process_fds(protocol::kMaxLanes));
-  EXPECT_LT(fds.highest, FD_SETSIZE);
+  const Fds fds = wait_for_fds(sim.pid(), protocol::fds_per_url() * (lanes + 2), 30.0);
+  EXPECT_GE(fds.count, protocol::fds_per_url() * (lanes + 2)) << read_file(dir + "/sim.log");
+  EXPECT_LE(fds.count, protocol::busiest_process_fds(lanes));
+  if (protocol::lcm_provider_forced()) {
+    EXPECT_LT(fds.highest, FD_SETSIZE) << "LCM's select() would abort";
+  }
   sim.terminate();
 }
 
-TEST(Limits, MoreLanesThanSelectCanWatchAreRefused) {
-  const std::string dir = fresh_dir("limits_too_many_lanes");
-  const std::string above = std::to_string(protocol::kMaxLanes + 1);
+TEST(Limits, ALoggerRecordingTheMostLanesHoldsTwoDescriptorsALane) {
+  if (!hard_limit_allows(protocol::busiest_process_fds(protocol::kMaxLanes))) GTEST_SKIP() << "hard RLIMIT_NOFILE";
+  expect_logger_holds_its_lanes(protocol::kMaxLanes, "limits_logger_lanes");
+}
+
+TEST(Limits, AWorldWithTheMostLanesHoldsTwoDescriptorsALane) {
+  if (!hard_limit_allows(protocol::busiest_process_fds(protocol::kMaxLanes))) GTEST_SKIP() << "hard RLIMIT_NOFILE";
+  expect_world_holds_its_lanes(protocol::kMaxLanes, "limits_world_lanes");
+}
+
+TEST(Limits, WithLcmsProviderTheMostLanesKeepEveryDescriptorUnderFdSetsize) {
+  const LcmProvider lcm_provider;
+  ASSERT_EQ(protocol::max_lanes(), protocol::kMaxLanesLcmProvider);
+  expect_logger_holds_its_lanes(protocol::kMaxLanesLcmProvider, "limits_logger_lanes_lcm");
+  expect_world_holds_its_lanes(protocol::kMaxLanesLcmProvider, "limits_world_lanes_lcm");
+}
+
+// Exit 2 naming --lanes, from the logger and the world.
+void expect_lanes_refused(int lanes, const std::string& dir) {
+  const std::string above = std::to_string(lanes);
   Child logger({logger_binary(), "--lcm-url", unique_lcm_url(), "--lanes", above, dir + "/run.lcmlog"},
                dir + "/logger.log");
   EXPECT_EQ(logger.wait_for(10.0).value_or(-1), 2) << read_file(dir + "/logger.log");
   Child sim({sim_binary(), "--scenario", scenario_file("empty"), "--lanes", above}, dir + "/sim.log");
   EXPECT_EQ(sim.wait_for(10.0).value_or(-1), 2) << read_file(dir + "/sim.log");
   EXPECT_NE(read_file(dir + "/sim.log").find("--lanes"), std::string::npos) << read_file(dir + "/sim.log");
+}
+
+TEST(Limits, MoreLanesThanTheCapAreRefused) {
+  expect_lanes_refused(protocol::kMaxLanes + 1, fresh_dir("limits_too_many_lanes"));
+  const LcmProvider lcm_provider;
+  expect_lanes_refused(protocol::kMaxLanesLcmProvider + 1, fresh_dir("limits_too_many_lanes_lcm"));
+}
+
+TEST(Limits, AnOpenFileLimitBelowTheLanesIsOneLineAndExit2) {
+  const std::string dir = fresh_dir("limits_nofile");
+  // A shell lowers the limit for the child only: 200 descriptors cannot hold 128 lanes.
+  Child logger({"/bin/sh", "-c", "ulimit -n 200 && exec \"$0\" \"$@\"", logger_binary(), "--lcm-url",
+                unique_lcm_url(), "--lanes", "128", dir + "/run.lcmlog"},
+               dir + "/logger.log");
+  EXPECT_EQ(logger.wait_for(10.0).value_or(-1), 2) << read_file(dir + "/logger.log");
+  const std::string said = read_file(dir + "/logger.log");
+  EXPECT_NE(said.find("RLIMIT_NOFILE is 200"), std::string::npos) << said;
+  EXPECT_NE(said.find("ulimit -n"), std::string::npos) << said;
 }
 
 TEST(Limits, ALoggerOnAFullDiskNamesThePathAndTheCauseAndExits1) {

@@ -26,26 +26,23 @@ class AutoLanes(unittest.TestCase):
             self.assertEqual(fd_limit.auto_lanes(robots), 0)
 
     def test_up_to_the_cap_every_robot_has_a_lane(self):
-        for robots in (5, 50, 100, fd_limit.MAX_LANES):
+        for robots in (5, 50, 100, 200, 1000, fd_limit.MAX_LANES):
             self.assertEqual(fd_limit.auto_lanes(robots), robots)
 
     def test_above_the_cap_robots_share_lanes_evenly(self):
-        self.assertEqual(fd_limit.auto_lanes(200), 100)  # 2 robots a lane
-        self.assertEqual(fd_limit.auto_lanes(1000), 125)  # 8 robots a lane
-        self.assertEqual(fd_limit.auto_lanes(129), 65)  # 64 lanes of 2, one of 1
+        self.assertEqual(fd_limit.auto_lanes(2000), 1000)  # 2 robots a lane
+        self.assertEqual(fd_limit.auto_lanes(1025), 513)  # 512 lanes of 2, one of 1
 
-    def test_for_any_fleet_the_busiest_process_stays_under_select_s_ceiling(self):
+    def test_for_any_fleet_no_lane_carries_more_than_its_share(self):
         for robots in list(range(1, 3000)) + [10_000, 100_000]:
             lanes = fd_limit.auto_lanes(robots)
             self.assertLessEqual(lanes, fd_limit.MAX_LANES, robots)
-            self.assertLess(fd_limit.busiest_process_fds(lanes), fd_limit.FD_SETSIZE, robots)
-            if lanes:  # robot id mod lanes: no lane carries more than its share
+            if lanes:  # robot id mod lanes
                 per_lane = -(-robots // lanes)
                 self.assertLessEqual(per_lane, -(-robots // fd_limit.MAX_LANES) + 1, robots)
 
-    def test_the_logger_of_a_thousand_robots_holds_under_1024_descriptors(self):
-        self.assertEqual(fd_limit.busiest_process_fds(fd_limit.auto_lanes(1000)), 64 + 6 * 127)
-        self.assertLess(fd_limit.busiest_process_fds(fd_limit.auto_lanes(1000)), 1024)
+    def test_the_world_of_a_thousand_robots_holds_two_descriptors_a_lane(self):
+        self.assertEqual(fd_limit.busiest_process_fds(fd_limit.auto_lanes(1000)), 64 + 2 * 1002)
 
     def test_an_explicit_count_above_the_cap_is_refused(self):
         self.assertEqual(fd_limit.lanes_for(fd_limit.MAX_LANES, 500), fd_limit.MAX_LANES)
@@ -53,6 +50,34 @@ class AutoLanes(unittest.TestCase):
             fd_limit.lanes_for(fd_limit.MAX_LANES + 1, 500)
         self.assertEqual(caught.exception.code, EXIT_USAGE)
         self.assertIn(f"at most {fd_limit.MAX_LANES}", str(caught.exception))
+
+
+class AutoLanesWithLcmsProvider(unittest.TestCase):
+    """FLEET_LCM_PROVIDER=lcm: LCM's select() caps the lanes at 128."""
+
+    def setUp(self):
+        os.environ["FLEET_LCM_PROVIDER"] = "lcm"
+
+    def tearDown(self):
+        del os.environ["FLEET_LCM_PROVIDER"]
+
+    def test_above_the_cap_robots_share_lanes_evenly(self):
+        self.assertEqual(fd_limit.auto_lanes(128), 128)
+        self.assertEqual(fd_limit.auto_lanes(200), 100)  # 2 robots a lane
+        self.assertEqual(fd_limit.auto_lanes(1000), 125)  # 8 robots a lane
+        self.assertEqual(fd_limit.auto_lanes(129), 65)  # 64 lanes of 2, one of 1
+
+    def test_for_any_fleet_the_busiest_process_stays_under_select_s_ceiling(self):
+        for robots in list(range(1, 3000)) + [10_000, 100_000]:
+            lanes = fd_limit.auto_lanes(robots)
+            self.assertLessEqual(lanes, fd_limit.MAX_LANES_LCM_PROVIDER, robots)
+            self.assertLess(fd_limit.busiest_process_fds(lanes), fd_limit.FD_SETSIZE, robots)
+
+    def test_an_explicit_count_above_the_cap_is_refused_naming_select(self):
+        with self.assertRaises(FleetError) as caught:
+            fd_limit.lanes_for(129, 500)
+        self.assertIn("at most 128", str(caught.exception))
+        self.assertIn("select()", str(caught.exception))
 
 
 class FakeRlimit:
@@ -81,15 +106,15 @@ class FdLimit(unittest.TestCase):
         self.assertEqual(rlimit.limits, (65536, 65536))
 
     def test_a_hard_limit_below_the_need_is_one_line_and_exit_2(self):
-        rlimit = FakeRlimit(100, 100)
+        rlimit = FakeRlimit(76, 76)
         with self.assertRaises(FleetError) as caught:
             fd_limit.ensure_fd_limit(fd_limit.busiest_process_fds(8), 8, rlimit)
         message = str(caught.exception)
         self.assertEqual(caught.exception.code, EXIT_USAGE)
         self.assertNotIn("\n", message)
-        self.assertIn("RLIMIT_NOFILE) is 100 (hard 100)", message)
-        self.assertIn("need 124 descriptors with 8 lane(s)", message)
-        self.assertIn("--lanes 4", message)  # 64 + 6 * (4 + 2) = 100
+        self.assertIn("RLIMIT_NOFILE) is 76 (hard 76)", message)
+        self.assertIn("need 84 descriptors with 8 lane(s)", message)
+        self.assertIn("--lanes 4", message)  # 64 + 2 * (4 + 2) = 76
 
     def test_no_lane_hint_when_not_even_one_url_fits(self):
         with self.assertRaises(FleetError) as caught:

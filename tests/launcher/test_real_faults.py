@@ -131,9 +131,9 @@ class RealFaults(unittest.TestCase):
 
     def test_a_binding_open_file_limit_is_one_line_before_anything_starts(self):
         out = self.tmp / "out"
-        result = self.fleet("run", "circle_8", "--out", str(out), nofile=(100, 100))
-        self.assert_refused_before_start(result, out, "open-file limit (RLIMIT_NOFILE) is 100")
-        self.assertIn("need 124 descriptors with 8 lane(s)", result.stderr + result.stdout)
+        result = self.fleet("run", "circle_8", "--out", str(out), nofile=(76, 76))
+        self.assert_refused_before_start(result, out, "open-file limit (RLIMIT_NOFILE) is 76")
+        self.assertIn("need 84 descriptors with 8 lane(s)", result.stderr + result.stdout)
         self.assertFalse(out.exists(), "nothing is created before the check")
 
     def test_a_low_soft_limit_is_raised_to_the_hard_one(self):

@@ -101,13 +101,13 @@ TEST(LaneFds, TheWorldsAndTheLoggersInstancesAtTheMostLanesStayUnderFdSetsize) {
   const size_t before = open_fds().size();
   LcmGroup group;
   Sink sink;
-  const LaneLayout layout{kMaxLanes};
+  const LaneLayout layout{kMaxLanesLcmProvider};
   for (const std::string& url : layout.all_urls(private_url())) group.at(url).subscribe(".*", &Sink::on, &sink);
   const std::vector<int> fds = open_fds();
-  EXPECT_EQ(fds.size() - before, static_cast<size_t>(kFdsPerUdpmInstance * (kMaxLanes + 2)));
+  EXPECT_EQ(fds.size() - before, static_cast<size_t>(kFdsPerUdpmInstance * (kMaxLanesLcmProvider + 2)));
   EXPECT_LT(fds.back(), FD_SETSIZE) << "LCM's select() would abort on descriptor " << fds.back();
-  EXPECT_LE(static_cast<int>(fds.size()), busiest_process_fds(kMaxLanes));
-  EXPECT_LT(busiest_process_fds(kMaxLanes), FD_SETSIZE);
+  EXPECT_LE(static_cast<int>(fds.size()), busiest_process_fds(kMaxLanesLcmProvider));
+  EXPECT_LT(busiest_process_fds(kMaxLanesLcmProvider), FD_SETSIZE);
   EXPECT_GE(group.handle_timeout(0), 0) << "poll() over every instance works";
 }
 

@@ -8,7 +8,7 @@ import urllib.parse
 
 LCM_GROUP = "239.255.76.67"
 # Below Linux's ephemeral range (32768-60999): an LCM port there can collide with a send socket's
-# ephemeral port (bind: Address already in use). Room above for a run's lanes (up to 128 + 2,
+# ephemeral port (bind: Address already in use). Room above for a run's lanes (up to 1024 + 2,
 # fd_limit.MAX_LANES).
 PORT_RANGE = (10000, 28000)
 

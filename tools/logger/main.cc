@@ -18,6 +18,7 @@
 #include <lcm/lcm.h>
 
 #include "common/cli.h"
+#include "common/open_files.h"
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
 #include "protocol/lanes.h"
@@ -55,7 +56,7 @@ void declare_flags(CLI::App& app, Flags& f) {
   app.add_option("--lanes", f.lanes,
                  "also record the run's K robot lanes and its world lane (the ports after URL's; see fleet-sim "
                  "--lanes)")
-      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::kMaxLanes));
+      ->type_name("K")->check(fleet::common::within(0, fleet::protocol::max_lanes()));
   app.add_option("--channel", f.channel, "only channels matching REGEX")->type_name("REGEX");
   app.add_option("--ready-file", f.ready_file, "create PATH once subscribed (a readiness handshake)")
       ->type_name("PATH");
@@ -165,6 +166,8 @@ int do_main(int argc, char** argv) {
   CLI::App app(kDescription, "fleet-logger");
   declare_flags(app, flags);
   if (const auto exit_now = fleet::common::parse_flags(app, argc, argv)) return *exit_now;
+  fleet::common::require_open_files(fleet::protocol::busiest_process_fds(flags.lanes),
+                                    "--lanes " + std::to_string(flags.lanes));
   const std::string& path = flags.path;
   const int64_t flush_us = static_cast<int64_t>(flags.flush_ms * 1000.0);
 
