@@ -137,6 +137,16 @@ TEST(Foundation, LanesChangeTheTrafficNotTheRun) {
   const auto b = world_frames_without_run_id(lanes.log_path());
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "FLEET_WORLD differs at tick " << i;
+  // The logger reads ten sockets; it writes their messages in the order they arrived.
+  log::LogReader reader(lanes.log_path());
+  log::LogEvent event;
+  int64_t previous_us = 0, commands = 0;
+  while (reader.next(event)) {
+    ASSERT_GE(event.timestamp_us, previous_us) << "event " << event.event_number << " on " << event.channel;
+    previous_us = event.timestamp_us;
+    if (event.channel.rfind("FLEET_COMMAND_", 0) == 0) ++commands;
+  }
+  EXPECT_GT(commands, static_cast<int64_t>(a.size())) << "the robots' lanes were recorded";
   EXPECT_TRUE(one_url.leftovers().empty());
   EXPECT_TRUE(lanes.leftovers().empty());
 }
