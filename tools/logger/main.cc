@@ -195,8 +195,11 @@ int do_main(int argc, char** argv) {
   // every lane and writes what every lane was read past; returns how many
   // messages it wrote, -1 on error.
   const auto record = [&](int timeout_ms) {
+    const int64_t waiting_from = fleet::common::epoch_us();
     const int ready = lanes.wait(timeout_ms);
-    if (ready <= 0) return ready;
+    if (ready < 0) return ready;
+    // Quiet: every lane was read past what is held (a run's last messages).
+    if (ready == 0) return static_cast<int>(arrived.write_before(waiting_from, recorder));
     // A lockstep tick sends a burst: reading it in one go wakes the logger once
     // per burst instead of once per datagram (the kernel keeps them meanwhile).
     if (batch_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(batch_us));
