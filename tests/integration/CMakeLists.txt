@@ -14,7 +14,7 @@ fleet_warnings(fleet-scripted-agent)
 # built first; each case is a ctest test of its own, labelled integration.
 function(fleet_add_integration_test name source)
   fleet_add_test(${name} SOURCES ${source}
-                 LIBS fleet_test_harness fleet_logreader fleet_lcmtypes
+                 LIBS fleet_test_harness fleet_logreader fleet_lcmtypes fleet_protocol
                  PROPERTIES LABELS integration TIMEOUT 300)
   add_dependencies(${name} fleet-sim fleet-agent fleet-logger fleet-scripted-agent)
 endfunction()
@@ -31,7 +31,6 @@ fleet_add_integration_test(integration_pedestrians_test pedestrians_test.cc)
 add_dependencies(integration_pedestrians_test fleet-render)
 fleet_add_integration_test(integration_inproc_test inproc_test.cc)
 fleet_add_integration_test(integration_limits_test limits_test.cc)
-target_link_libraries(integration_limits_test PRIVATE fleet_protocol)
 fleet_add_integration_test(integration_large_arena_test large_arena_test.cc)
 fleet_add_integration_test(integration_auth_test auth_test.cc)
 target_link_libraries(integration_auth_test PRIVATE fleet_message_auth)

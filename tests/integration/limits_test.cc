@@ -94,11 +94,13 @@ void expect_world_holds_its_lanes(int lanes, const std::string& name) {
 }
 
 TEST(Limits, ALoggerRecordingTheMostLanesHoldsTwoDescriptorsALane) {
+  if (protocol::lcm_provider_forced()) GTEST_SKIP() << "FLEET_LCM_PROVIDER=lcm: no udpm socket to count";
   if (!hard_limit_allows(protocol::busiest_process_fds(protocol::kMaxLanes))) GTEST_SKIP() << "hard RLIMIT_NOFILE";
   expect_logger_holds_its_lanes(protocol::kMaxLanes, "limits_logger_lanes");
 }
 
 TEST(Limits, AWorldWithTheMostLanesHoldsTwoDescriptorsALane) {
+  if (protocol::lcm_provider_forced()) GTEST_SKIP() << "FLEET_LCM_PROVIDER=lcm: no udpm socket to count";
   if (!hard_limit_allows(protocol::busiest_process_fds(protocol::kMaxLanes))) GTEST_SKIP() << "hard RLIMIT_NOFILE";
   expect_world_holds_its_lanes(protocol::kMaxLanes, "limits_world_lanes");
 }
