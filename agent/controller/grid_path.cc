@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <utility>
 
@@ -35,6 +37,54 @@ bool escape_start(const ObstacleMap& map, Eigen::Vector2i* cell, double reach_m)
   return true;
 }
 
+// The cost and parent of each cell the search has reached, in pages of 16 x 16
+// cells allocated when the search first reaches one: memory follows what the
+// search reaches, not the map's area (dense arrays of a 750,000-cell map took
+// 9 MB a plan, and filling them was much of a plan's time), and neighbours stay
+// neighbours in memory.
+class ReachedCells {
+ public:
+  ReachedCells(int width, int height)
+      : pages_x_((width + kSide - 1) / kSide), pages_(static_cast<size_t>(pages_x_) * ((height + kSide - 1) / kSide)) {}
+
+  double cost(int x, int y) const {
+    const Page* page = pages_[page_of(x, y)].get();
+    return page == nullptr ? std::numeric_limits<double>::infinity() : page->cost[slot_of(x, y)];
+  }
+  int32_t parent(int x, int y) const {
+    const Page* page = pages_[page_of(x, y)].get();
+    return page == nullptr ? -1 : page->parent[slot_of(x, y)];
+  }
+  // Records a cheaper way to (x, y); false when its recorded cost is not above `cost`.
+  bool improve(int x, int y, double cost, int32_t parent) {
+    std::unique_ptr<Page>& page = pages_[page_of(x, y)];
+    if (page == nullptr) page = std::make_unique<Page>();
+    const size_t slot = slot_of(x, y);
+    if (!(cost + 1e-12 < page->cost[slot])) return false;
+    page->cost[slot] = cost;
+    page->parent[slot] = parent;
+    return true;
+  }
+
+ private:
+  static constexpr int kSide = 16;
+  struct Page {
+    Page() {
+      std::fill(std::begin(cost), std::end(cost), std::numeric_limits<double>::infinity());
+      std::fill(std::begin(parent), std::end(parent), -1);
+    }
+    double cost[kSide * kSide];
+    int32_t parent[kSide * kSide];
+  };
+  size_t page_of(int x, int y) const {
+    return static_cast<size_t>(y / kSide) * static_cast<size_t>(pages_x_) + static_cast<size_t>(x / kSide);
+  }
+  static size_t slot_of(int x, int y) { return static_cast<size_t>((y % kSide) * kSide + (x % kSide)); }
+
+  int pages_x_;
+  std::vector<std::unique_ptr<Page>> pages_;
+};
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& q) {
@@ -43,19 +93,18 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
   const Eigen::Vector2i given_start = start;
   if (map.blocked(start.x(), start.y()) && !escape_start(map, &start, q.start_escape_m)) return {};
   const int w = map.width();
-  const size_t cells = static_cast<size_t>(w) * static_cast<size_t>(map.height());
+  const size_t cells = static_cast<size_t>(w) * static_cast<size_t>(map.height());  // also "none"
   const auto id = [w](int x, int y) { return static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x); };
   const double cell = map.cell_m();
   const auto heuristic = [&](int x, int y) {
     const double d = (map.centre_of(x, y) - q.goal_m).norm() - q.goal_slack_m;
     return std::max(0.0, d);
   };
-  std::vector<double> cost(cells, std::numeric_limits<double>::infinity());
-  std::vector<int32_t> parent(cells, -1);
+  ReachedCells reached_cells(w, map.height());
   using Entry = std::pair<double, size_t>;  // f, cell
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const size_t start_id = id(start.x(), start.y());
-  cost[start_id] = 0.0;
+  reached_cells.improve(start.x(), start.y(), 0.0, -1);
   open.emplace(heuristic(start.x(), start.y()), start_id);
   int64_t expansions = 0;
   size_t reached = cells;  // none
@@ -64,7 +113,8 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
     open.pop();
     const int cx = static_cast<int>(current % static_cast<size_t>(w));
     const int cy = static_cast<int>(current / static_cast<size_t>(w));
-    if (f > cost[current] + heuristic(cx, cy) + 1e-9) continue;  // a stale entry
+    const double cost_here = reached_cells.cost(cx, cy);
+    if (f > cost_here + heuristic(cx, cy) + 1e-9) continue;  // a stale entry
     ++expansions;
     if ((map.centre_of(cx, cy) - q.goal_m).norm() <= q.goal_slack_m) {
       reached = current;
@@ -78,18 +128,15 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
       if (k >= 4 && (map.blocked(cx + kDx[k], cy) || map.blocked(cx, cy + kDy[k]))) continue;
       const double step = (k >= 4 ? kSqrt2 : 1.0) * cell;
       const double extra = map.close_to_obstacle(nx, ny) ? q.close_cost : map.near_obstacle(nx, ny) ? q.near_cost : 0.0;
-      const double next = cost[current] + step * (1.0 + extra);
+      const double next = cost_here + step * (1.0 + extra);
       const size_t n = id(nx, ny);
-      if (next + 1e-12 < cost[n]) {
-        cost[n] = next;
-        parent[n] = static_cast<int32_t>(current);
-        open.emplace(next + heuristic(nx, ny), n);
-      }
+      if (reached_cells.improve(nx, ny, next, static_cast<int32_t>(current))) open.emplace(next + heuristic(nx, ny), n);
     }
   }
   if (reached == cells) return {};
   std::vector<Eigen::Vector2d> path;
-  for (int64_t c = static_cast<int64_t>(reached); c >= 0; c = parent[static_cast<size_t>(c)]) {
+  for (int64_t c = static_cast<int64_t>(reached); c >= 0;
+       c = reached_cells.parent(static_cast<int>(c % w), static_cast<int>(c / w))) {
     path.push_back(map.centre_of(static_cast<int>(c % w), static_cast<int>(c / w)));
   }
   if (start != given_start) path.push_back(q.start_m);

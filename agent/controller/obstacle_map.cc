@@ -17,11 +17,7 @@ ObstacleMap::ObstacleMap(const Eigen::Vector2d& start_m, const Eigen::Vector2d& 
   height_ = std::max(1, static_cast<int>(std::ceil(extent.y() / cell_m_)));
   origin_m_ = lo;
   const size_t cells = static_cast<size_t>(width_) * static_cast<size_t>(height_);
-  hit_index_.assign(cells, -1);
-  guess_flag_.assign(cells, 0);
-  hard_count_.assign(cells, 0);
-  close_count_.assign(cells, 0);
-  soft_count_.assign(cells, 0);
+  cells_.assign(cells, Cell{});
   hard_radius_m_ = spec.hard_radius_m;
   close_radius_m_ = std::max(spec.close_radius_m, spec.hard_radius_m);
   soft_radius_m_ = std::max(spec.soft_radius_m, close_radius_m_);
@@ -44,8 +40,8 @@ void ObstacleMap::count_disks(int ix, int iy, int delta) {
   const double hard2 = hard_radius_m_ * hard_radius_m_ + 1e-9;
   const double close2 = close_radius_m_ * close_radius_m_ + 1e-9;
   const double soft2 = soft_radius_m_ * soft_radius_m_ + 1e-9;
-  const auto bump = [delta](uint16_t& count) {
-    if (count == std::numeric_limits<uint16_t>::max()) return;  // saturated: stays
+  const auto bump = [delta](uint8_t& count) {
+    if (count == std::numeric_limits<uint8_t>::max()) return;  // saturated: stays
     if (delta > 0) ++count;
     else if (count > 0) --count;
   };
@@ -53,10 +49,10 @@ void ObstacleMap::count_disks(int ix, int iy, int delta) {
     for (int x = std::max(0, lo.x()); x <= std::min(width_ - 1, hi.x()); ++x) {
       const double d2 = (centre_of(x, y) - point_m).squaredNorm();
       if (d2 > soft2) continue;
-      const size_t i = index(x, y);
-      bump(soft_count_[i]);
-      if (d2 <= close2) bump(close_count_[i]);
-      if (d2 <= hard2) bump(hard_count_[i]);
+      Cell& cell = cells_[index(x, y)];
+      bump(cell.soft);
+      if (d2 <= close2) bump(cell.close);
+      if (d2 <= hard2) bump(cell.hard);
     }
   }
 }
@@ -65,7 +61,7 @@ bool ObstacleMap::mark_guessed(const Eigen::Vector2d& point_m) {
   if (!mark_occupied(point_m)) return false;
   const Eigen::Vector2i cell = cell_of(point_m);
   const size_t i = index(cell.x(), cell.y());
-  guess_flag_[i] = 1;
+  occupants_.at(static_cast<uint32_t>(i)).guessed = true;
   guessed_.push_back(i);
   return true;
 }
@@ -73,10 +69,10 @@ bool ObstacleMap::mark_guessed(const Eigen::Vector2d& point_m) {
 int ObstacleMap::clear_guesses() {
   int freed = 0;
   for (const size_t i : guessed_) {
-    if (!guess_flag_[i]) continue;  // seen by a ray since
-    guess_flag_[i] = 0;
+    const auto occupant = occupants_.find(static_cast<uint32_t>(i));
+    if (occupant == occupants_.end() || !occupant->second.guessed) continue;  // seen by a ray since
+    occupants_.erase(occupant);  // its point stays in hits_, unreferenced
     count_disks(static_cast<int>(i % static_cast<size_t>(width_)), static_cast<int>(i / static_cast<size_t>(width_)), -1);
-    hit_index_[i] = -1;  // its point stays in hits_, unreferenced
     --occupied_total_;
     ++freed;
   }
@@ -87,12 +83,12 @@ int ObstacleMap::clear_guesses() {
 bool ObstacleMap::mark_occupied(const Eigen::Vector2d& point_m) {
   const Eigen::Vector2i cell = cell_of(point_m);
   if (!inside(cell.x(), cell.y())) return false;
-  int32_t& hit = hit_index_[index(cell.x(), cell.y())];
-  if (hit >= 0) {
-    guess_flag_[index(cell.x(), cell.y())] = 0;  // seen now, whether guessed before or not
+  const auto [occupant, fresh] = occupants_.try_emplace(static_cast<uint32_t>(index(cell.x(), cell.y())),
+                                                        Occupant{static_cast<uint32_t>(hits_.size()), false});
+  if (!fresh) {
+    occupant->second.guessed = false;  // seen now, whether guessed before or not
     return false;
   }
-  hit = static_cast<int32_t>(hits_.size());
   hits_.push_back(point_m);
   ++occupied_total_;
   count_disks(cell.x(), cell.y(), +1);
@@ -104,10 +100,10 @@ void ObstacleMap::hits_near(const Eigen::Vector2d& centre_m, double radius_m, st
   const Eigen::Vector2i hi = cell_of(centre_m + Eigen::Vector2d::Constant(radius_m));
   for (int iy = std::max(0, lo.y()); iy <= std::min(height_ - 1, hi.y()); ++iy) {
     for (int ix = std::max(0, lo.x()); ix <= std::min(width_ - 1, hi.x()); ++ix) {
-      const int32_t hit = hit_index_[index(ix, iy)];
-      if (hit >= 0 && (hits_[static_cast<size_t>(hit)] - centre_m).norm() <= radius_m) {
-        out.push_back(hits_[static_cast<size_t>(hit)]);
-      }
+      const auto occupant = occupants_.find(static_cast<uint32_t>(index(ix, iy)));
+      if (occupant == occupants_.end()) continue;
+      const Eigen::Vector2d& hit = hits_[occupant->second.hit];
+      if ((hit - centre_m).norm() <= radius_m) out.push_back(hit);
     }
   }
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,12 +51,12 @@ class ObstacleMap {
   // The cell of a world point; may lie outside (check inside()).
   Eigen::Vector2i cell_of(const Eigen::Vector2d& point_m) const;
   Eigen::Vector2d centre_of(int ix, int iy) const;
-  bool occupied(int ix, int iy) const { return hit_index_[index(ix, iy)] >= 0; }
+  bool occupied(int ix, int iy) const { return occupants_.count(static_cast<uint32_t>(index(ix, iy))) != 0; }
   // Not traversable: within hard_radius_m of an occupied cell, or outside the map.
-  bool blocked(int ix, int iy) const { return !inside(ix, iy) || hard_count_[index(ix, iy)] > 0; }
+  bool blocked(int ix, int iy) const { return !inside(ix, iy) || cells_[index(ix, iy)].hard > 0; }
   // Within close_radius_m / soft_radius_m of an occupied cell.
-  bool close_to_obstacle(int ix, int iy) const { return close_count_[index(ix, iy)] > 0; }
-  bool near_obstacle(int ix, int iy) const { return soft_count_[index(ix, iy)] > 0; }
+  bool close_to_obstacle(int ix, int iy) const { return cells_[index(ix, iy)].close > 0; }
+  bool near_obstacle(int ix, int iy) const { return cells_[index(ix, iy)].soft > 0; }
   int64_t occupied_cells() const { return occupied_total_; }
   // Appends the first hit point of every occupied cell within radius_m of centre_m.
   void hits_near(const Eigen::Vector2d& centre_m, double radius_m, std::vector<Eigen::Vector2d>& out) const;
@@ -70,17 +71,27 @@ class ObstacleMap {
   double cell_m_;
   int width_;
   int height_;
-  std::vector<int32_t> hit_index_;      // per cell: index into hits_, -1 when free
+  // Three bytes a cell, the few occupied cells apart (a map of 750,000 cells
+  // took 8 MB with a hit index and 16-bit counts per cell): a count saturates
+  // at 255 and then stays, which a soft disk reaches only with radii above about
+  // 9 cells.
+  struct Cell {
+    uint8_t hard{0};   // occupied cells within hard_radius_m
+    uint8_t close{0};  // occupied cells within close_radius_m
+    uint8_t soft{0};   // occupied cells within soft_radius_m
+  };
+  struct Occupant {
+    uint32_t hit;  // its point in hits_
+    bool guessed;  // occupied by a guess only
+  };
+  std::vector<Cell> cells_;
+  std::unordered_map<uint32_t, Occupant> occupants_;  // by cell index
   std::vector<Eigen::Vector2d> hits_;   // the first hit point that fell into each occupied cell
-  std::vector<uint16_t> hard_count_;  // occupied cells within hard_radius_m
-  std::vector<uint16_t> close_count_;  // occupied cells within close_radius_m
-  std::vector<uint16_t> soft_count_;  // occupied cells within soft_radius_m
   double hard_radius_m_;
   double close_radius_m_;
   double soft_radius_m_;
   int64_t occupied_total_{0};
-  std::vector<size_t> guessed_;          // cells occupied by a guess only
-  std::vector<uint8_t> guess_flag_;      // per cell: 1 while occupied by a guess only
+  std::vector<size_t> guessed_;          // cells occupied by a guess (Occupant::guessed while only by one)
   std::vector<Eigen::Vector2d> last_hit_;  // per ray: its static hit of the last tick (NaN: none)
 };
 
