@@ -40,8 +40,40 @@ void fill_rect(Image& image, int x0, int y0, int x1, int y1, const Rgb& color, f
   y0 = std::max(y0, 0);
   x1 = std::min(x1, image.width);
   y1 = std::min(y1, image.height);
+  if (alpha <= 0.0f || x0 >= x1 || y0 >= y1) return;
+  // blend_pixel's arithmetic, term for term, with the old value's share looked
+  // up per byte value and the new colour's share and rounding done once per rect.
+  const float a = std::min(alpha, 1.0f);
+  const float source[3] = {color.r * a, color.g * a, color.b * a};
+  if (a >= 1.0f) {  // opaque (a glyph's dot, a swatch): the colour itself
+    const uint8_t r = to_byte(source[0]), g = to_byte(source[1]), b = to_byte(source[2]);
+    for (int y = y0; y < y1; ++y) {
+      uint8_t* p = image.pixel(x0, y);
+      for (int x = x0; x < x1; ++x, p += 3) {
+        p[0] = r;
+        p[1] = g;
+        p[2] = b;
+      }
+    }
+    return;
+  }
+  if ((x1 - x0) * (y1 - y0) < 256) {  // small: not worth a table
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) blend_pixel(image, x, y, color, alpha);
+    }
+    return;
+  }
+  uint8_t mixed[3][256];
+  for (int c = 0; c < 3; ++c) {
+    for (int v = 0; v < 256; ++v) mixed[c][v] = to_byte(static_cast<float>(v) / 255.0f * (1.0f - a) + source[c]);
+  }
   for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) blend_pixel(image, x, y, color, alpha);
+    uint8_t* p = image.pixel(x0, y);
+    for (int x = x0; x < x1; ++x, p += 3) {
+      p[0] = mixed[0][p[0]];
+      p[1] = mixed[1][p[1]];
+      p[2] = mixed[2][p[2]];
+    }
   }
 }
 

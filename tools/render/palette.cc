@@ -72,7 +72,10 @@ Rgb mix(const Rgb& a, const Rgb& b, float t) {
 }
 
 uint8_t to_byte(float channel) {
-  return static_cast<uint8_t>(std::lround(std::clamp(channel, 0.0f, 1.0f) * 255.0f));
+  // lround of a value in [0, 255]: the double sum is exact, so truncating it
+  // rounds half away from zero as lround does, without its call (a hot path).
+  const float scaled = std::clamp(channel, 0.0f, 1.0f) * 255.0f;
+  return static_cast<uint8_t>(static_cast<int>(static_cast<double>(scaled) + 0.5));
 }
 
 }  // namespace fleet::render
