@@ -52,7 +52,7 @@ def make_parser():
     parser = argparse.ArgumentParser(
         prog="tools/fleet compare", description=DESCRIPTION,
         formatter_class=lambda prog: argparse.RawDescriptionHelpFormatter(prog, width=100))
-    parser.add_argument("--suite", default="standard", metavar="standard|smoke|tracked|beacons|FILE",
+    parser.add_argument("--suite", default="standard", metavar="standard|smoke|tracked|beacons|static_long|FILE",
                         help="a built-in suite (scenarios/suites/NAME.yaml) or a suite file "
                              "(default standard)")
     parser.add_argument("--controllers", default=DEFAULT_CONTROLLERS, metavar="A,B,...",
