@@ -22,6 +22,7 @@
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
 #include "protocol/lanes.h"
+#include "tools/logger/arrival_order.h"
 
 namespace {
 
@@ -112,55 +113,6 @@ struct Recorder {
   }
 };
 
-// Messages read from every lane, written in the order they arrived. The lanes
-// are separate sockets read one after the other, so a message is held until
-// every lane has been read past its arrival time (the kernel's timestamps).
-class ArrivalOrder {
- public:
-  void add(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
-    Held& held = next_slot();
-    held.channel = channel;
-    const auto* bytes = static_cast<const uint8_t*>(buffer->data);
-    held.data.assign(bytes, bytes + buffer->data_size);
-    held.recv_utime = buffer->recv_utime;
-  }
-  // Writes what arrived before `read_from_utime` (every lane was read after it),
-  // or everything; returns how many it wrote.
-  size_t write_before(int64_t read_from_utime, Recorder& recorder, bool everything = false) {
-    order_.clear();
-    for (size_t i = 0; i < used_; ++i) order_.push_back(i);
-    std::stable_sort(order_.begin(), order_.end(),
-                     [this](size_t a, size_t b) { return held_[a].recv_utime < held_[b].recv_utime; });
-    size_t written = 0;
-    for (size_t i : order_) {
-      if (!everything && held_[i].recv_utime >= read_from_utime) break;
-      recorder.write(held_[i].channel, held_[i].data, held_[i].recv_utime);
-      ++written;
-    }
-    // Keep the rest, in arrival order, at the front.
-    std::vector<Held> rest;
-    for (size_t k = written; k < order_.size(); ++k) rest.push_back(std::move(held_[order_[k]]));
-    for (size_t k = 0; k < rest.size(); ++k) held_[k] = std::move(rest[k]);
-    used_ = rest.size();
-    return written;
-  }
-  bool empty() const { return used_ == 0; }
-
- private:
-  struct Held {
-    std::string channel;
-    std::vector<uint8_t> data;
-    int64_t recv_utime{};
-  };
-  Held& next_slot() {
-    if (used_ == held_.size()) held_.emplace_back();
-    return held_[used_++];
-  }
-  std::vector<Held> held_;  // [0, used_) hold messages; the rest keep their buffers for reuse
-  size_t used_{0};
-  std::vector<size_t> order_;
-};
-
 int do_main(int argc, char** argv) {
   Flags flags;
   CLI::App app(kDescription, "fleet-logger");
@@ -179,11 +131,13 @@ int do_main(int argc, char** argv) {
   }
   const fleet::protocol::LaneLayout layout{flags.lanes};
   fleet::protocol::LcmGroup lanes;
-  ArrivalOrder arrived;
+  fleet::logger::ArrivalOrder arrived;
   try {
     for (const std::string& lane : layout.all_urls(flags.lcm_url)) {
       lanes.at(lane).subscribe_handler(
-          flags.channel, [&arrived](const lcm::ReceiveBuffer* b, const std::string& c) { arrived.add(b, c); });
+          flags.channel, [&arrived](const lcm::ReceiveBuffer* b, const std::string& c) {
+            arrived.add(c, static_cast<const uint8_t*>(b->data), b->data_size, b->recv_utime);
+          });
     }
   } catch (const std::exception& error) {  // a bad URL, a port taken by a socket that does not share it
     std::fprintf(stderr, "fleet-logger: %s\n", error.what());
@@ -194,18 +148,21 @@ int do_main(int argc, char** argv) {
   // Waits up to timeout_ms for a message on any lane, lets a batch gather, reads
   // every lane and writes what every lane was read past; returns how many
   // messages it wrote, -1 on error.
+  const auto write = [&recorder](const fleet::logger::HeldMessage& m) {
+    recorder.write(m.channel, m.data, m.recv_utime);
+  };
   const auto record = [&](int timeout_ms) {
     const int64_t waiting_from = fleet::common::epoch_us();
     const int ready = lanes.wait(timeout_ms);
     if (ready < 0) return ready;
     // Quiet: every lane was read past what is held (a run's last messages).
-    if (ready == 0) return static_cast<int>(arrived.write_before(waiting_from, recorder));
+    if (ready == 0) return static_cast<int>(arrived.release_before(waiting_from, write));
     // A lockstep tick sends a burst: reading it in one go wakes the logger once
     // per burst instead of once per datagram (the kernel keeps them meanwhile).
     if (batch_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(batch_us));
     const int64_t read_from = fleet::common::epoch_us();
     if (lanes.handle_timeout(0) < 0) return -1;
-    return static_cast<int>(arrived.write_before(read_from, recorder));
+    return static_cast<int>(arrived.release_before(read_from, write));
   };
   fleet::common::install_stop_handlers();
   if (const std::string* ready = flags.ready_file.empty() ? nullptr : &flags.ready_file) {
@@ -241,7 +198,7 @@ int do_main(int argc, char** argv) {
   // Take what is already queued before closing.
   while (!recorder.write_failed() && lanes.handle_timeout(0) > 0) {
   }
-  arrived.write_before(0, recorder, true);
+  arrived.release_before(0, write, true);
   recorder.flush();
   lcm_eventlog_destroy(recorder.log);
   if (recorder.write_failed()) {
