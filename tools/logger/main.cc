@@ -3,7 +3,9 @@
 // read it). It exists because lcm-logger 1.3.1 keeps LCM's default
 // subscription queue of 30 messages and drops messages when a lockstep world
 // publishes in bursts faster than it is scheduled; here the queue is
-// unbounded and the kernel receive buffer is the URL's recv_buf_size.
+// unbounded and the kernel receive buffer is the URL's recv_buf_size. It reads
+// a run's lanes itself (protocol/bus.h), a burst at a time, and writes what it
+// read in arrival order (arrival_order.h).
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
