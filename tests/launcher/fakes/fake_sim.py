@@ -32,6 +32,15 @@ def write_summary(path, robots, outcome):
 
 def main():
     argv = sys.argv[1:]
+    # Handlers first: a launcher that stops everything at once (an agent died
+    # early) may signal before this fake has printed its first line, and a
+    # SIGINT then was a KeyboardInterrupt with no summary (a flaky test).
+    stopped = []
+    if BEHAVIOR == "stubborn":
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+    elif BEHAVIOR == "hang":
+        signal.signal(signal.SIGINT, lambda *_: stopped.append(1))
     if "--list-scenarios" in argv:
         print("empty\tAn empty arena, one robot")
         print("u_shape\tA U-shaped trap in front of the goal")
@@ -56,12 +65,6 @@ def main():
     if BEHAVIOR == "crash":
         os.abort()
     if BEHAVIOR in ("hang", "stubborn"):
-        stopped = []
-        if BEHAVIOR == "stubborn":
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
-            signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        else:
-            signal.signal(signal.SIGINT, lambda *_: stopped.append(1))
         while not stopped:
             time.sleep(0.02)
         write_summary(summary_path, robots, "aborted")
