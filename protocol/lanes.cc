@@ -7,24 +7,12 @@
 namespace fleet::protocol {
 
 std::string lane_url(const std::string& base_url, int offset) {
-  const std::string scheme = "udpm://";
-  if (base_url.rfind(scheme, 0) != 0 || offset == 0) return base_url;
-  const size_t host_start = scheme.size();
-  const size_t query = base_url.find('?', host_start);
-  const std::string address = base_url.substr(host_start, query == std::string::npos ? std::string::npos : query - host_start);
-  const std::string rest = query == std::string::npos ? "" : base_url.substr(query);
-  const size_t colon = address.rfind(':');
-  const std::string host = colon == std::string::npos ? address : address.substr(0, colon);
-  int port = 7667;  // LCM's default
-  if (colon != std::string::npos) {
-    try {
-      port = std::stoi(address.substr(colon + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("bad port in LCM URL '" + base_url + "'");
-    }
-  }
-  if (port + offset > 65535) throw std::invalid_argument("LCM URL '" + base_url + "' has no room for its lanes");
-  return scheme + host + ":" + std::to_string(port + offset) + rest;
+  if (offset == 0) return base_url;
+  const std::optional<UdpmUrlParts> parts = split_udpm_url(base_url);
+  if (!parts) return base_url;
+  if (parts->port + offset > 65535) throw std::invalid_argument("LCM URL '" + base_url + "' has no room for its lanes");
+  return "udpm://" + parts->host + ":" + std::to_string(parts->port + offset) +
+         (parts->query.empty() ? "" : "?" + parts->query);
 }
 
 int max_lanes() { return lcm_provider_forced() ? kMaxLanesLcmProvider : kMaxLanes; }
@@ -55,7 +43,7 @@ Bus& LcmGroup::at(const std::string& url) {
 int LcmGroup::wait(int timeout_ms) { return poll(fds_.data(), fds_.size(), timeout_ms); }
 
 int LcmGroup::handle_timeout(int timeout_ms) {
-  const int ready = poll(fds_.data(), fds_.size(), timeout_ms);
+  const int ready = wait(timeout_ms);
   if (ready <= 0) return ready;
   int handled = 0;
   for (size_t i = 0; i < fds_.size(); ++i) {

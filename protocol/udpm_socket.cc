@@ -36,24 +36,33 @@ int parse_int(const std::string& text, const std::string& url, const char* what)
 
 }  // namespace
 
-std::optional<UdpmAddress> parse_udpm_url(const std::string& url) {
+std::optional<UdpmUrlParts> split_udpm_url(const std::string& url) {
   const std::string scheme = "udpm://";
   if (url.rfind(scheme, 0) != 0) return std::nullopt;
   const size_t query = url.find('?', scheme.size());
-  const std::string address = url.substr(scheme.size(), query == std::string::npos ? std::string::npos
-                                                                                     : query - scheme.size());
-  UdpmAddress out;
+  const std::string address =
+      url.substr(scheme.size(), query == std::string::npos ? std::string::npos : query - scheme.size());
+  UdpmUrlParts parts;
   const size_t colon = address.rfind(':');
-  const std::string host = address.empty() ? "239.255.76.67" : address.substr(0, colon);
+  parts.host = address.substr(0, colon);
+  if (colon != std::string::npos) {
+    parts.port = parse_int(address.substr(colon + 1), url, "port");
+    if (parts.port < 0 || parts.port > 65535) throw std::invalid_argument("bad port in LCM URL '" + url + "'");
+  }
+  parts.query = query == std::string::npos ? "" : url.substr(query + 1);
+  return parts;
+}
+
+std::optional<UdpmAddress> parse_udpm_url(const std::string& url) {
+  const std::optional<UdpmUrlParts> parts = split_udpm_url(url);
+  if (!parts) return std::nullopt;
+  UdpmAddress out;
+  const std::string host = parts->host.empty() ? "239.255.76.67" : parts->host;
   if (inet_pton(AF_INET, host.c_str(), &out.group) != 1) {
     throw std::invalid_argument("bad multicast address '" + host + "' in LCM URL '" + url + "'");
   }
-  if (colon != std::string::npos) {
-    const int port = parse_int(address.substr(colon + 1), url, "port");
-    if (port < 0 || port > 65535) throw std::invalid_argument("bad port in LCM URL '" + url + "'");
-    out.port = static_cast<uint16_t>(port);
-  }
-  std::string rest = query == std::string::npos ? "" : url.substr(query + 1);
+  out.port = static_cast<uint16_t>(parts->port);
+  std::string rest = parts->query;
   while (!rest.empty()) {
     const size_t amp = rest.find('&');
     const std::string pair = rest.substr(0, amp);

@@ -27,6 +27,16 @@ struct UdpmAddress {
   int recv_buf_size{0};  // 0: the kernel's default
 };
 
+// A udpm:// URL's parts as written: host text (LCM's group when empty), port
+// (7667 when absent) and the query after '?'; nullopt for another provider.
+// Throws std::invalid_argument naming the URL for a bad port.
+struct UdpmUrlParts {
+  std::string host;
+  int port{7667};
+  std::string query;
+};
+std::optional<UdpmUrlParts> split_udpm_url(const std::string& url);
+
 // The address of a udpm:// URL; nullopt for another provider. Throws
 // std::invalid_argument naming the URL for a bad address, port or option.
 std::optional<UdpmAddress> parse_udpm_url(const std::string& url);
@@ -50,7 +60,6 @@ class UdpmSocket {
   // whole message; returns how many it completed, -1 when the socket failed.
   int drain(const Handler& on_message);
 
-  int64_t discarded() const { return reassembler_.discarded(); }
 
  private:
   int recv_fd_{-1};

@@ -11,7 +11,6 @@
 //
 // The handshake is part of the protocol: the parent re-sends ping 0 until the
 // first pong arrives, so no sleep waits for the child to subscribe.
-#include <poll.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -35,6 +34,7 @@
 #include "common/stop_flag.h"
 #include "common/wall_clock.h"
 #include "protocol/bus.h"
+#include "protocol/lanes.h"
 #include "protocol/sensor_layout.h"
 
 namespace {
@@ -66,14 +66,6 @@ fleet::robot_sensors_t make_sensor_message() {
   return msg;
 }
 
-// Waits up to timeout_ms for a message and handles what came: 1, 0 on timeout, -1 on failure.
-int handle_within(fleet::protocol::Bus& bus, int timeout_ms) {
-  pollfd p{bus.getFileno(), POLLIN, 0};
-  const int ready = poll(&p, 1, timeout_ms);
-  if (ready <= 0) return ready;
-  return bus.handle() == 0 ? 1 : -1;
-}
-
 class Echo {
  public:
   explicit Echo(fleet::protocol::Bus* lcm) : lcm_(lcm) {}
@@ -90,19 +82,21 @@ class Echo {
 
 // The child: echoes until told to stop, signalled, or orphaned.
 int run_echo(const std::string& url, pid_t parent) {
-  auto lcm = std::make_unique<fleet::protocol::Bus>(url);
-  Echo echo(lcm.get());
+  fleet::protocol::LcmGroup group;
+  fleet::protocol::Bus* lcm = &group.at(url);
+  Echo echo(lcm);
   lcm->subscribe(kPingChannel, &Echo::on_ping, &echo);
   lcm->subscribe(kStopChannel, &Echo::on_stop, &echo);
   while (!echo.stopped() && !fleet::common::stop_requested() && getppid() == parent) {
-    if (handle_within(*lcm, 100) < 0) return 1;
+    if (group.handle_timeout(100) < 0) return 1;
   }
   return 0;
 }
 
 class Pinger {
  public:
-  Pinger(fleet::protocol::Bus* lcm, fleet::robot_sensors_t msg) : lcm_(lcm), msg_(std::move(msg)) {
+  Pinger(fleet::protocol::LcmGroup* group, fleet::protocol::Bus* lcm, fleet::robot_sensors_t msg)
+      : group_(group), lcm_(lcm), msg_(std::move(msg)) {
     lcm_->subscribe(kPongChannel, &Pinger::on_pong, this);
   }
 
@@ -115,7 +109,7 @@ class Pinger {
     int silent = 0;
     while (!answered_) {
       if (fleet::common::stop_requested()) throw std::runtime_error("interrupted");
-      const int handled = handle_within(*lcm_, kResendAfterMs);
+      const int handled = group_->handle_timeout(kResendAfterMs);
       if (handled < 0) throw std::runtime_error("LCM receive failed");
       if (handled == 0 && !answered_) {
         if (++silent > kGiveUpAfterResends) {
@@ -140,6 +134,7 @@ class Pinger {
   int64_t resends() const { return resends_; }
 
  private:
+  fleet::protocol::LcmGroup* group_;
   fleet::protocol::Bus* lcm_;
   fleet::robot_sensors_t msg_;
   bool answered_{};
@@ -153,11 +148,11 @@ double percentile_us(std::vector<int64_t> sorted, double fraction) {
 }
 
 // Stops the echo child: a stop message, then SIGTERM if it has not exited.
-void stop_child(fleet::protocol::Bus* lcm, pid_t child) {
+void stop_child(fleet::protocol::LcmGroup* group, fleet::protocol::Bus* lcm, pid_t child) {
   fleet::robot_sensors_t stop{};
   for (int attempt = 0; attempt < 20; ++attempt) {
     lcm->publish(kStopChannel, &stop);
-    handle_within(*lcm, 50);
+    group->handle_timeout(50);
     int status = 0;
     if (waitpid(child, &status, WNOHANG) == child) return;
   }
@@ -167,8 +162,9 @@ void stop_child(fleet::protocol::Bus* lcm, pid_t child) {
 }
 
 int measure(const std::string& url, pid_t child, long long count, long long warmup) {
-  auto lcm = std::make_unique<fleet::protocol::Bus>(url);
-  Pinger pinger(lcm.get(), make_sensor_message());
+  fleet::protocol::LcmGroup group;
+  fleet::protocol::Bus* lcm = &group.at(url);
+  Pinger pinger(&group, lcm, make_sensor_message());
   std::vector<int64_t> times_us;
   times_us.reserve(static_cast<size_t>(count));
   int64_t elapsed_us = 0;
@@ -180,10 +176,10 @@ int measure(const std::string& url, pid_t child, long long count, long long warm
     for (long long i = 0; i < count; ++i) times_us.push_back(pinger.round_trip(seq++));
     elapsed_us = fleet::common::monotonic_us() - start_us;
   } catch (...) {
-    stop_child(lcm.get(), child);
+    stop_child(&group, lcm, child);
     throw;
   }
-  stop_child(lcm.get(), child);
+  stop_child(&group, lcm, child);
   std::sort(times_us.begin(), times_us.end());
   const double elapsed_s = static_cast<double>(elapsed_us) * 1e-6;
   std::printf(

@@ -34,16 +34,18 @@ def max_lanes():
     return MAX_LANES_LCM_PROVIDER if lcm_provider_forced() else MAX_LANES
 
 
+def fds_per_url():
+    return FDS_PER_UDPM_INSTANCE if lcm_provider_forced() else FDS_PER_DIRECT_URL
+
+
 def busiest_process_fds(lanes):
     """Descriptors the world or the logger holds with `lanes` robot lanes (0: one URL)."""
-    per_url = FDS_PER_UDPM_INSTANCE if lcm_provider_forced() else FDS_PER_DIRECT_URL
-    return FDS_RESERVED + per_url * (lanes + 2 if lanes > 0 else 1)
+    return FDS_RESERVED + fds_per_url() * (lanes + 2 if lanes > 0 else 1)
 
 
 def most_lanes_within(fds):
     """The most robot lanes whose busiest process holds at most `fds` descriptors (0 if none)."""
-    per_url = FDS_PER_UDPM_INSTANCE if lcm_provider_forced() else FDS_PER_DIRECT_URL
-    return max(0, min(max_lanes(), (fds - FDS_RESERVED) // per_url - 2))
+    return max(0, min(max_lanes(), (fds - FDS_RESERVED) // fds_per_url() - 2))
 
 
 def auto_lanes(robots):
