@@ -109,7 +109,7 @@ struct ControllerParams {
   double lane_hold_s{3.0};
   bool edge_past{false};             // on a way, a corner on one short diagonal: edge past it, no Backward Move
   bool map_turn_guard{false};        // on a way, turns on the spot are checked against the map's hits
-  double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map           // ... until this long after the last robot was in view
+  double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map
   bool way_arcs{false};              // follow a way with footprint-checked arcs; 0: the rules towards its point
   double arc_max_turn_radps{1.2};    // the fan of arcs that follows a way turns at most this fast
   double arc_margin_m{0.1};          // an arc keeps the footprint this far from known obstacle points
