@@ -117,7 +117,7 @@ void PedestrianNeighbours::update(const std::vector<PedestrianState>& walkers, c
 }
 
 void PedestrianNeighbours::refill(StaticCache& cache, long cx, long cy, double reach_m, double height_m,
-                                  const BodyGrid& grid) {
+                                  const BodyGrid& grid, Scratch& scratch) const {
   cache.cell_x = cx;
   cache.cell_y = cy;
   cache.valid = true;
@@ -126,9 +126,9 @@ void PedestrianNeighbours::refill(StaticCache& cache, long cx, long cy, double r
                                (static_cast<double>(cy) + 0.5) * kStaticCell_m};
   const double within_m = reach_m + kStaticCellHalfDiagonal_m;
   const Eigen::Vector2d box = Eigen::Vector2d::Constant(within_m);
-  grid.candidates(centre - box, centre + box, scratch_statics_, scratch_dynamics_);
-  std::sort(scratch_statics_.begin(), scratch_statics_.end());
-  for (int k : scratch_statics_) {
+  grid.candidates(centre - box, centre + box, scratch.statics, scratch.dynamics, scratch.grid);
+  std::sort(scratch.statics.begin(), scratch.statics.end());
+  for (int k : scratch.statics) {
     const StaticBox& s = statics_.at(static_cast<size_t>(k));
     if (s.bottom_z_m >= height_m) continue;  // overhead
     if (squared_distance(s, centre) > within_m * within_m) continue;
@@ -138,6 +138,12 @@ void PedestrianNeighbours::refill(StaticCache& cache, long cx, long cy, double r
 
 void PedestrianNeighbours::gather(size_t w, double height_m, const BodyGrid& grid, bool sees_robots,
                                   Surroundings& around, std::vector<int>& neighbour_walkers) {
+  gather(w, height_m, grid, sees_robots, around, neighbour_walkers, scratch_);
+}
+
+void PedestrianNeighbours::gather(size_t w, double height_m, const BodyGrid& grid, bool sees_robots,
+                                  Surroundings& around, std::vector<int>& neighbour_walkers, Scratch& scratch) {
+  std::vector<int>& found = scratch.found;
   const std::vector<PedestrianState>& walkers = *walkers_;
   const PedestrianState& self = walkers[w];
   const Eigen::Vector2d p = self.position_m;
@@ -151,17 +157,17 @@ void PedestrianNeighbours::gather(size_t w, double height_m, const BodyGrid& gri
   StaticCache& cache = caches_[w];
   const long cx = static_cast<long>(std::floor(p.x() / kStaticCell_m));
   const long cy = static_cast<long>(std::floor(p.y() / kStaticCell_m));
-  if (!cache.valid || cache.cell_x != cx || cache.cell_y != cy) refill(cache, cx, cy, reach_m, height_m, grid);
+  if (!cache.valid || cache.cell_x != cx || cache.cell_y != cy) refill(cache, cx, cy, reach_m, height_m, grid, scratch);
   for (int k : cache.boxes) {
     const StaticBox& s = statics_[static_cast<size_t>(k)];
     if (squared_distance(s, p) <= reach_m * reach_m) around.walls.push_back(s.rect);
   }
 
   // Other pedestrians: where they are or where they will be one step time ahead.
-  found_.clear();
+  found.clear();
   const Eigen::Vector2d walker_box = Eigen::Vector2d::Constant(reach_m + max_walker_radius_m_ + max_half_step_m_);
-  walker_grid_.collect(p - walker_box, p + walker_box, found_);
-  for (int k : found_) {
+  walker_grid_.collect(p - walker_box, p + walker_box, found);
+  for (int k : found) {
     if (static_cast<size_t>(k) == w) continue;
     const PedestrianState& other = walkers[static_cast<size_t>(k)];
     const double near_m = reach_m + other.radius_m;
@@ -176,18 +182,18 @@ void PedestrianNeighbours::gather(size_t w, double height_m, const BodyGrid& gri
 
   // Robots and the moving obstacles that are no pedestrians: their bounding circles.
   if (bodies_->empty()) return;
-  found_.clear();
+  found.clear();
   const Eigen::Vector2d body_box = Eigen::Vector2d::Constant(reach_m + max_body_radius_m_);
-  body_grid_.collect(p - body_box, p + body_box, found_);
+  body_grid_.collect(p - body_box, p + body_box, found);
   size_t kept = 0;
-  for (int k : found_) {
+  for (int k : found) {
     const Body& b = (*bodies_)[static_cast<size_t>(k)];
     const double within_m = reach_m + b.rect.bounding_radius_m();
-    if ((b.rect.center_m - p).squaredNorm() <= within_m * within_m) found_[kept++] = k;
+    if ((b.rect.center_m - p).squaredNorm() <= within_m * within_m) found[kept++] = k;
   }
-  found_.resize(kept);
-  std::sort(found_.begin(), found_.end());
-  for (int k : found_) {
+  found.resize(kept);
+  std::sort(found.begin(), found.end());
+  for (int k : found) {
     const Body& b = (*bodies_)[static_cast<size_t>(k)];
     if (!b.robot) {
       around.walls.push_back(b.rect);

@@ -47,6 +47,17 @@ class PedestrianNeighbours {
   void gather(size_t w, double height_m, const BodyGrid& grid, bool sees_robots, Surroundings& around,
               std::vector<int>& neighbour_walkers);
 
+  // What one gather works in: threads gathering for different walkers at once
+  // each bring their own (a walker's cached boxes are its own).
+  struct Scratch {
+    std::vector<int> found;
+    std::vector<int> statics;
+    std::vector<int> dynamics;
+    BodyGrid::Scratch grid;  // the grid's own marks of one query
+  };
+  void gather(size_t w, double height_m, const BodyGrid& grid, bool sees_robots, Surroundings& around,
+              std::vector<int>& neighbour_walkers, Scratch& scratch);
+
  private:
   // Indices of points filed by cell: one counting sort per build.
   class PointGrid {
@@ -77,7 +88,8 @@ class PedestrianNeighbours {
   };
   // Squared distance from `point_m` to the box (0 inside).
   static double squared_distance(const StaticBox& box, const Eigen::Vector2d& point_m);
-  void refill(StaticCache& cache, long cx, long cy, double reach_m, double height_m, const BodyGrid& grid);
+  void refill(StaticCache& cache, long cx, long cy, double reach_m, double height_m, const BodyGrid& grid,
+              Scratch& scratch) const;
 
   double reach_m_;
   double step_time_s_;
@@ -92,9 +104,7 @@ class PedestrianNeighbours {
   double max_body_radius_m_{0.0};
   std::vector<Eigen::Vector2d> points_;  // scratch
   std::vector<Eigen::Vector2d> ahead_;   // per walker: where it will be one step time ahead
-  std::vector<int> found_;
-  std::vector<int> scratch_statics_;
-  std::vector<int> scratch_dynamics_;
+  Scratch scratch_;  // of the gather without a scratch of its own
 };
 
 }  // namespace fleet::sim

@@ -181,6 +181,7 @@ World::World(const Scenario& scenario, int threads)
     m.tag = &tags_.back();
     m.body = dBodyCreate(ode_->world);
     dBodySetKinematic(m.body);
+    dBodyDisable(m.body);  // asleep between contacts: see step()
     const Eigen::Vector2d p = m.path.position_m();
     dBodySetPosition(m.body, p.x(), p.y(), spec.half_extents_m.z());
     if (spec.social_force) {
@@ -373,7 +374,13 @@ struct World::Crowd {
   std::vector<int> walker_of;        // moving index -> walker, -1 for no pedestrian
   std::vector<PedestrianState> walkers;
   std::vector<PedestrianNeighbours::Body> bodies;  // robots and the other moving obstacles
-  std::vector<int> near;
+  // Per worker of the world's pool: each walker's force is its own job.
+  struct Worker {
+    Surroundings around;
+    std::vector<int> near;
+    PedestrianNeighbours::Scratch scratch;
+  };
+  std::vector<Worker> workers;
 };
 
 // A grouped pedestrian's group: [first, end) of the moving obstacles, clamped
@@ -413,11 +420,17 @@ void World::pedestrian_accelerations() {
     c.bodies.push_back({dynamic_rects_[j], j >= moving_.size()});
   }
   c.neighbours.update(c.walkers, c.bodies);
-  Surroundings around;
-  for (size_t w = 0; w < c.walkers.size(); ++w) {
+  c.workers.resize(static_cast<size_t>(pool_.size()));
+  // Every force is read from the state at the start of the step and written to
+  // its own walker: any split over the threads gives the serial loop's bits.
+  pool_.for_each(static_cast<int>(c.walkers.size()), [&](int walker, int worker) {
+    const size_t w = static_cast<size_t>(walker);
+    Crowd::Worker& mine = c.workers[static_cast<size_t>(worker)];
+    Surroundings& around = mine.around;
     const size_t i = c.moving_index[w];
     Moving& m = moving_[i];
-    c.neighbours.gather(w, 2.0 * m.half_extents_m.z(), *grid_, scenario_.pedestrians.sees_robots, around, c.near);
+    c.neighbours.gather(w, 2.0 * m.half_extents_m.z(), *grid_, scenario_.pedestrians.sees_robots, around, mine.near,
+                        mine.scratch);
     around.group.clear();
     const auto [first, end] = group_of(i);
     for (size_t k = first; k < end; ++k) {
@@ -426,7 +439,7 @@ void World::pedestrian_accelerations() {
     // A group walks to its first member's targets.
     const Eigen::Vector2d target = moving_[first].path.target_m();
     m.acceleration_mps2 = social_force(m.walker, target, scenario_.moving[i].speed_mps, around, params).total();
-  }
+  });
 }
 
 void World::step() {
@@ -499,6 +512,18 @@ void World::step() {
   dRandSetSeed(ode_rand_seed_);
   dWorldQuickStep(ode_->world, dt_s_);
   ode_rand_seed_ = dRandGetSeed();
+  // Moving obstacles sleep in ODE (every lone enabled body would be an island
+  // of its own, a thousand islands a step): a contact joint with a robot wakes
+  // one into the robot's island, where ODE steps it; the others move here,
+  // as ODE would have moved them.
+  for (Moving& m : moving_) {
+    if (!dBodyIsEnabled(m.body)) {
+      const dReal* p = dBodyGetPosition(m.body);
+      const dReal* v = dBodyGetLinearVel(m.body);
+      dBodySetPosition(m.body, p[0] + dt_s_ * v[0], p[1] + dt_s_ * v[1], p[2] + dt_s_ * v[2]);
+    }
+    dBodyDisable(m.body);
+  }
   dJointGroupEmpty(ode_->contacts);
   // Hold robots upright on the floor: keep yaw and planar motion only (as ODE's
   // plane-2D demo does after its joint), whatever hit them.

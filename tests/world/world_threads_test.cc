@@ -1,5 +1,6 @@
 // The world's per-robot queries on several threads give the serial answers,
 // bit for bit, and so does a whole world-alone run.
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -76,6 +77,35 @@ TEST(WorldThreads, WorldAloneRunIsTheSameForAnyThreadCount) {
     any_moved = any_moved || (a.position_m - scenario.robots[i].start_m).norm() > 1.0;
   }
   EXPECT_TRUE(any_moved);
+}
+
+// The social force of every pedestrian is computed on the pool: groups, walls
+// and each other give the serial bits (a shared grid scratch once made a
+// corridor's pedestrians walk differently on two threads).
+TEST(WorldThreads, PedestriansWalkTheSameForAnyThreadCount) {
+  const Scenario scenario =
+      load_scenario_file(std::string(FLEET_SOURCE_DIR) + "/scenarios/pedestrians_corridor.yaml", std::nullopt);
+  World serial(scenario, 1);
+  World threaded(scenario, 3);
+  ASSERT_TRUE(serial.has_pedestrians());
+  std::vector<BodySnapshot> a;
+  std::vector<BodySnapshot> b;
+  double walked_m = 0.0;
+  std::vector<BodySnapshot> start;
+  serial.snapshot_moving(start);
+  for (int tick = 0; tick < 300; ++tick) {
+    serial.step();
+    threaded.step();
+    serial.snapshot_moving(a);
+    threaded.snapshot_moving(b);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      ASSERT_TRUE(same_bits(a[i].center_m.x(), b[i].center_m.x()) && same_bits(a[i].center_m.y(), b[i].center_m.y()))
+          << "tick " << tick << " body " << i;
+    }
+  }
+  for (size_t i = 0; i < a.size(); ++i) walked_m = std::max(walked_m, (a[i].center_m - start[i].center_m).norm());
+  EXPECT_GT(walked_m, 2.0);  // they walked: the comparison is not of bodies standing still
 }
 
 TEST(ThreadPool, CallsEveryIndexOnceOnAValidWorker) {
