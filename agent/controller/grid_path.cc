@@ -101,22 +101,32 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
     return std::max(0.0, d);
   };
   ReachedCells reached_cells(w, map.height());
-  using Entry = std::pair<double, size_t>;  // f, cell
+  // Ordered by f, then by cell; each entry also keeps the estimate it was
+  // pushed with, so a pop needs no square root.
+  struct Entry {
+    double f;
+    size_t cell;
+    double h;
+    bool operator>(const Entry& other) const { return f != other.f ? f > other.f : cell > other.cell; }
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   const size_t start_id = id(start.x(), start.y());
   reached_cells.improve(start.x(), start.y(), 0.0, -1);
-  open.emplace(heuristic(start.x(), start.y()), start_id);
+  const double start_h = heuristic(start.x(), start.y());
+  open.push({start_h, start_id, start_h});
   int64_t expansions = 0;
   size_t reached = cells;  // none
   while (!open.empty() && expansions < q.max_expansions) {
-    const auto [f, current] = open.top();
+    const Entry top = open.top();
     open.pop();
+    const size_t current = top.cell;
     const int cx = static_cast<int>(current % static_cast<size_t>(w));
     const int cy = static_cast<int>(current / static_cast<size_t>(w));
     const double cost_here = reached_cells.cost(cx, cy);
-    if (f > cost_here + heuristic(cx, cy) + 1e-9) continue;  // a stale entry
+    if (top.f > cost_here + top.h + 1e-9) continue;  // a stale entry
     ++expansions;
-    if ((map.centre_of(cx, cy) - q.goal_m).norm() <= q.goal_slack_m) {
+    // The estimate is zero exactly where the cell's centre is within the goal's slack.
+    if (top.h == 0.0) {
       reached = current;
       break;
     }
@@ -130,7 +140,10 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
       const double extra = map.close_to_obstacle(nx, ny) ? q.close_cost : map.near_obstacle(nx, ny) ? q.near_cost : 0.0;
       const double next = cost_here + step * (1.0 + extra);
       const size_t n = id(nx, ny);
-      if (reached_cells.improve(nx, ny, next, static_cast<int32_t>(current))) open.emplace(next + heuristic(nx, ny), n);
+      if (reached_cells.improve(nx, ny, next, static_cast<int32_t>(current))) {
+        const double h = heuristic(nx, ny);
+        open.push({next + h, n, h});
+      }
     }
   }
   if (reached == cells) return {};
