@@ -1,6 +1,7 @@
 #include "sim/world/world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -85,14 +86,11 @@ struct World::Ode {
   Ode() {
     dInitODE2(0);
     world = dWorldCreate();
-    space = dHashSpaceCreate(nullptr);
-    dHashSpaceSetLevels(space, -1, 9);
     contacts = dJointGroupCreate(0);
   }
   ~Ode() {
     for (dGeomID geom : loose_geoms) dGeomDestroy(geom);
     dJointGroupDestroy(contacts);
-    dSpaceDestroy(space);  // destroys the geoms it holds
     dWorldDestroy(world);
     dCloseODE();
   }
@@ -100,9 +98,9 @@ struct World::Ode {
   Ode& operator=(const Ode&) = delete;
 
   dWorldID world{};
-  dSpaceID space{};
   dJointGroupID contacts{};
-  std::vector<dGeomID> loose_geoms;  // in no space: the floor and the static boxes
+  // Every geom, in no ODE space: the world's own grid finds the pairs (find_contacts).
+  std::vector<dGeomID> loose_geoms;
 };
 
 struct World::Robot {
@@ -227,8 +225,9 @@ World::World(const Scenario& scenario, int threads)
     dBodySetAutoDisableFlag(r.body, 0);
     dBodySetPosition(r.body, spec.start_m.x(), spec.start_m.y(), body.half_extents_m.z());
     set_yaw(r.body, spec.start_yaw_rad);
-    r.geom = dCreateBox(ode_->space, 2 * body.half_extents_m.x(), 2 * body.half_extents_m.y(),
+    r.geom = dCreateBox(nullptr, 2 * body.half_extents_m.x(), 2 * body.half_extents_m.y(),
                         2 * body.half_extents_m.z());
+    ode_->loose_geoms.push_back(r.geom);
     dGeomSetBody(r.geom, r.body);
     dGeomSetData(r.geom, &tags_.back());
     dGeomSetCategoryBits(r.geom, kCatRobot);
@@ -300,6 +299,8 @@ void World::add_static_box(const BoxSpec& box) {
   dGeomSetCategoryBits(geom, kCatStatic);
   dGeomSetCollideBits(geom, kCatRobot);
   statics_.push_back({tags_.back(), box.center_m, box.yaw_rad, box.half_extents_m});
+  static_aabbs_.emplace_back();
+  dGeomGetAABB(geom, static_aabbs_.back().data());
   static_sights_.push_back({box.center_m, ode_axis_x(dGeomGetRotation(geom)), box.half_extents_m});
 }
 
@@ -321,28 +322,62 @@ void World::apply_velocity_motor(Robot& r) {
   dBodyAddRelForceAtRelPos(r.body, 0.0, f.turn_force_n, 0.0, r.half_extents_m.x(), 0.0, 0.0);
 }
 
-void World::near_callback(void* data, dxGeom* o1, dxGeom* o2) { static_cast<World*>(data)->on_near(o1, o2); }
+struct World::PairContacts {
+  dGeomID other{nullptr};
+  const BodyTag* other_tag{nullptr};
+  int count{0};
+  bool robot_drove_in{false};
+  bool other_drove_in{false};  // when the other is a robot
+  std::array<dContact, kMaxContacts> contact{};
+};
 
-void World::on_near(dxGeom* o1, dxGeom* o2) {
-  const auto* t1 = static_cast<const BodyTag*>(dGeomGetData(o1));
-  const auto* t2 = static_cast<const BodyTag*>(dGeomGetData(o2));
-  if (t1 == nullptr || t2 == nullptr) return;
-  if (t1->kind != BodyKind::kRobot && t2->kind != BodyKind::kRobot) return;
-  dContact contact[kMaxContacts];
-  const int n = dCollide(o1, o2, kMaxContacts, &contact[0].geom, sizeof(dContact));
-  if (n == 0) return;
-  // ODE's normal points into o1 (moving o1 along it separates the pair): into
-  // the other body it is -normal for a robot that is o1 and +normal for o2.
-  if (t1->kind == BodyKind::kRobot) contacts_.touch(t1->id, *t2, drove_in(o1, contact, n, -1.0));
-  if (t2->kind == BodyKind::kRobot) contacts_.touch(t2->id, *t1, drove_in(o2, contact, n, 1.0));
-  for (int i = 0; i < n; ++i) {
-    contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
-    contact[i].surface.mu = kContactFriction;
-    contact[i].surface.soft_erp = 0.5;
-    contact[i].surface.soft_cfm = 1e-5;
-    dJointID joint = dJointCreateContact(ode_->world, ode_->contacts, &contact[i]);
-    dJointAttach(joint, dGeomGetBody(o1), dGeomGetBody(o2));
-  }
+void World::find_contacts() {
+  // ODE computes a geom's pose and box lazily on first use: done here, so the
+  // robots' jobs below only read the geoms they share.
+  dynamic_aabbs_.resize(dynamic_geoms_.size());
+  for (size_t k = 0; k < dynamic_geoms_.size(); ++k) dGeomGetAABB(dynamic_geoms_[k], dynamic_aabbs_[k].data());
+  found_contacts_.resize(robots_.size());
+  pool_.for_each(robot_count(), [&](int robot, int worker) {
+    const size_t i = static_cast<size_t>(robot);
+    const Robot& r = robots_[i];
+    Probe& probe = probes_[static_cast<size_t>(worker)];
+    std::vector<PairContacts>& found = found_contacts_[i];
+    found.clear();
+    Eigen::Vector2d lo;
+    Eigen::Vector2d hi;
+    planar_aabb(r.geom, &lo, &hi);
+    // Moving obstacles are filed where they stood after the last step: widen
+    // the box by more than any of them moves in one.
+    const Eigen::Vector2d slack = Eigen::Vector2d::Constant(kMovingSlack_m);
+    grid_->candidates(lo - slack, hi + slack, probe.statics, probe.dynamics, probe.scratch);
+    const std::array<double, 6>& mine = dynamic_aabbs_[moving_.size() + i];
+    const auto collide = [&](dGeomID other, const std::array<double, 6>& box) {
+      // Boxes apart have no contact: ODE's spaces test the same before dCollide.
+      if (mine[0] > box[1] || box[0] > mine[1] || mine[2] > box[3] || box[2] > mine[3] || mine[4] > box[5] ||
+          box[4] > mine[5]) {
+        return;
+      }
+      PairContacts pair;
+      pair.count = dCollide(r.geom, other, kMaxContacts, &pair.contact[0].geom, sizeof(dContact));
+      if (pair.count == 0) return;
+      pair.other = other;
+      pair.other_tag = static_cast<const BodyTag*>(dGeomGetData(other));
+      // ODE's normal points into the first geom: out of the robot it is -normal,
+      // out of the other +normal.
+      pair.robot_drove_in = drove_in(r.geom, pair.contact.data(), pair.count, -1.0);
+      if (pair.other_tag->kind == BodyKind::kRobot) {
+        pair.other_drove_in = drove_in(other, pair.contact.data(), pair.count, 1.0);
+      }
+      found.push_back(pair);
+    };
+    for (int k : probe.statics) collide(static_geoms_[static_cast<size_t>(k)], static_aabbs_[static_cast<size_t>(k)]);
+    for (int k : probe.dynamics) {
+      // A pair of robots is found once, by the lower id.
+      const size_t index = static_cast<size_t>(k);
+      if (index >= moving_.size() && index - moving_.size() <= i) continue;
+      collide(dynamic_geoms_[index], dynamic_aabbs_[index]);
+    }
+  });
 }
 
 bool World::moving_blocked(size_t index) {
@@ -490,19 +525,24 @@ void World::step() {
     }
     dBodyAddTorque(r.body, 0.0, 0.0, -kRobotAngularDamping * r.izz * w[2]);
   }
+  find_contacts();
+  // Joints in robot order, each robot's pairs in the order found: whatever
+  // thread found them, ODE gets the same constraints in the same order.
   contacts_.begin_tick();
-  dSpaceCollide(ode_->space, this, reinterpret_cast<dNearCallback*>(&World::near_callback));
-  for (const Robot& r : robots_) {
-    Eigen::Vector2d lo;
-    Eigen::Vector2d hi;
-    planar_aabb(r.geom, &lo, &hi);
-    // Moving obstacles are filed where they stood after the last step: widen
-    // the box by more than any of them moves in one.
-    const Eigen::Vector2d slack = Eigen::Vector2d::Constant(kMovingSlack_m);
-    grid_->candidates(lo - slack, hi + slack, near_statics_, near_dynamics_);
-    for (int i : near_statics_) on_near(r.geom, static_geoms_[static_cast<size_t>(i)]);
-    for (int i : near_dynamics_) {
-      if (static_cast<size_t>(i) < moving_.size()) on_near(r.geom, dynamic_geoms_[static_cast<size_t>(i)]);
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const Robot& r = robots_[i];
+    for (const PairContacts& pair : found_contacts_[i]) {
+      contacts_.touch(r.tag->id, *pair.other_tag, pair.robot_drove_in);
+      if (pair.other_tag->kind == BodyKind::kRobot) contacts_.touch(pair.other_tag->id, *r.tag, pair.other_drove_in);
+      for (int k = 0; k < pair.count; ++k) {
+        dContact contact = pair.contact[static_cast<size_t>(k)];
+        contact.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+        contact.surface.mu = kContactFriction;
+        contact.surface.soft_erp = 0.5;
+        contact.surface.soft_cfm = 1e-5;
+        dJointID joint = dJointCreateContact(ode_->world, ode_->contacts, &contact);
+        dJointAttach(joint, r.body, dGeomGetBody(pair.other));
+      }
     }
   }
   collisions_ = contacts_.end_tick();

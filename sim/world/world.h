@@ -28,6 +28,7 @@
 // sized by the arena's area.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -153,7 +154,10 @@ class World {
   // write theirs at every query).
   struct alignas(64) Probe {
     BodyGrid::Scratch scratch;
+    std::vector<int> statics;   // candidates of a contact query
+    std::vector<int> dynamics;
   };
+  struct PairContacts;  // one robot's contacts with one other body in a step
   // What a ray sees of a moving obstacle or a robot.
   struct DynamicSight {
     bool is_capsule{false};  // pedestrians
@@ -162,8 +166,10 @@ class World {
     BodyTag tag;
   };
 
-  static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
-  void on_near(dxGeom* o1, dxGeom* o2);
+  // Every robot's contacts of this step into found_contacts_, on the pool:
+  // with the static boxes, then the moving obstacles and the robots of higher
+  // id, each in the order the grid lists them (the same for any thread count).
+  void find_contacts();
   void apply_velocity_motor(Robot& r);
   void add_static_box(const BoxSpec& box);
   void append_moving(std::vector<BodySnapshot>& bodies) const;
@@ -198,6 +204,9 @@ class World {
   std::vector<int> dynamic_owners_;
   std::vector<int> near_statics_;            // query scratch, reused
   std::vector<int> near_dynamics_;
+  std::vector<std::vector<PairContacts>> found_contacts_;  // per robot, refilled every step
+  std::vector<std::array<double, 6>> static_aabbs_;   // ODE's boxes (min x, max x, min y, ...) per grid index
+  std::vector<std::array<double, 6>> dynamic_aabbs_;  // refreshed every step
   mutable common::ThreadPool pool_;
   mutable std::vector<Probe> probes_;  // one per worker of pool_
   ContactTracker contacts_;  // episodes end after 0.5 s apart at 60 Hz
