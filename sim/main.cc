@@ -155,8 +155,9 @@ void declare_flags(CLI::App& app, Flags& f) {
   app.add_option("--param", f.params, "--inproc / --takeover-robot: a controller parameter, as fleet-agent --param (repeatable)")
       ->type_name("NAME=VALUE")->default_str("")->allow_extra_args(false)->check(fleet::common::name_value());
   app.add_option("--threads", f.threads,
-                 "threads for the world's per-robot work (rays, clearances; with --bench also the metrics and "
-                 "the in-process controllers); 1 is the serial loop, results are the same for any N")
+                 "threads for the world's per-robot and per-pedestrian work (rays, clearances, contacts, social "
+                 "forces; with --bench also the in-process controllers); 1 is the serial loop, results are the "
+                 "same for any N")
       ->type_name("N")->check(fleet::common::within(1, 64));
 }
 

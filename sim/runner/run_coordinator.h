@@ -33,7 +33,7 @@ struct ProcessOptions {
   double rejoin_timeout_s{10.0}; // every agent lost: wait this long for one to come back
   double command_timeout_s{0.25};  // realtime: an older command brakes the robot
   double status_interval_s{0.5};   // status lines on stdout
-  int threads{1};                  // the World's workers for rays and clearances (same results for any count)
+  int threads{1};                  // the World's workers for rays, clearances, contacts, forces (same results for any count)
   // Recorded in FLEET_SCENE so a log can be re-simulated: the scenario file's
   // name and text, and the fleet-sim flags that changed the scenario.
   std::string scenario_file;

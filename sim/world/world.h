@@ -1,6 +1,6 @@
 // The ODE world of one run: floor, walls, static boxes, kinematic moving
-// obstacles and upright robot boxes driven by planar forces. No globals: the
-// collision callbacks get `this`. No I/O, no clock: the caller steps it.
+// obstacles and upright robot boxes driven by planar forces. No globals, no
+// I/O, no clock: the caller steps it.
 //
 // One step (fixed order, what makes runs reproducible):
 //   move kinematic obstacles -> apply robot forces in id order -> collide
@@ -12,7 +12,8 @@
 // and answers the per-robot queries for every robot at once on it
 // (cast_rays_all, clearance_all): each worker has its own grid scratch, each
 // robot's answer is written at its index, so the results are the same bits as
-// the serial loop's. The step itself stays serial.
+// the serial loop's. Inside the step the pedestrians' forces and the contact
+// search use the pool the same way; joints and ODE's quick step stay serial.
 //
 // Rays do not use ODE: every body is upright (boxes turned about the
 // vertical, pedestrians' upright capsules) and every ray horizontal, so they
@@ -20,12 +21,13 @@
 // semantics and distances) against the poses ODE left after the last step,
 // read once per step. The queries share no state and scale over the pool.
 //
-// Broad phase: robots live in an ODE hash space (their contacts with each
-// other); static boxes, moving obstacles and pedestrians are in no space but
-// in a BodyGrid, which finds the bodies along every ray (its cells nearest
-// first) and the candidates of every contact of a robot with them, so neither
-// grows with the number of bodies. Both are sparse: nothing in the world is
-// sized by the arena's area.
+// Broad phase: no geom is in an ODE space; every body is in a BodyGrid,
+// which finds the bodies along every ray (its cells nearest first) and the
+// candidates of every contact of a robot (static boxes, moving obstacles,
+// pedestrians, other robots), so neither grows with the number of bodies.
+// It is sparse: nothing in the world is sized by the arena's area. Moving
+// obstacles are kinematic ODE bodies kept disabled (a contact wakes one into
+// its robot's island); the world moves the others itself.
 #pragma once
 
 #include <array>
