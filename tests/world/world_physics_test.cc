@@ -1,6 +1,7 @@
 // The forces of the brief move the robot as documented; it stays upright on
 // the floor whatever hits it; contacts become one collision per episode.
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -96,6 +97,27 @@ TEST(WorldPhysics, MovingObstaclePushesAParkedRobot) {
   EXPECT_EQ(at_fault, 0) << "parked: struck";
   EXPECT_GT(dut.robot_pose(0).position_m.x(), 0.5) << "kinematic obstacles push, they are not pushed";
   EXPECT_NEAR(dut.robot_pose(0).z_m, 1.0, 1e-9);
+}
+
+// Moving obstacles sleep in ODE between contacts: the world moves one that
+// touches nothing where ODE would have (its path's position a step later), and
+// one that reaches a robot is woken into the robot's island and pushes it.
+TEST(WorldPhysics, AMovingObstacleTouchingNothingMovesOnAsItsPathSays) {
+  Scenario s = testing::open_floor();
+  MovingObstacleSpec m;
+  m.pattern = MovingPattern::kBackAndForth;
+  m.waypoints_m = {{-10.0, 5.0}, {10.0, 5.0}};
+  m.speed_mps = 1.0;
+  s.moving.push_back(m);
+  s.robots[0].start_m = {0.0, -10.0};
+  World dut(s);
+  dut.set_robot_input(0, brake_input());
+  std::vector<BodySnapshot> bodies;
+  for (int i = 0; i < 120; ++i) dut.step();
+  dut.snapshot_moving(bodies);
+  ASSERT_FALSE(bodies.empty());
+  EXPECT_NEAR(bodies[0].center_m.x(), -10.0 + 120.0 * dut.dt_s(), 1e-9);
+  EXPECT_NEAR(bodies[0].center_m.y(), 5.0, 1e-12);
 }
 
 TEST(WorldPhysics, ARobotRearEndedWhileWaitingIsStruckItsRammerAtFault) {
