@@ -1,7 +1,8 @@
 """`tools/fleet resim` with the real fleet-sim, fleet-agent and fleet-logger of the build tree: a
 run with moving obstacles, ray noise and 8 agents re-simulates identically; a tampered log is
 reported at the tampered tick; a counterfactual from tick K leaves ticks < K identical and differs
-after; logs that cannot be re-simulated and bad flags get one line and exit 2.
+after; logs that cannot be re-simulated (no scene, an --inproc run's) and bad flags get one line
+and exit 2.
 Needs lcm (build/pyenv, pyenv_support); exits 77 (skipped) while the executables are missing."""
 
 import os
@@ -140,6 +141,18 @@ class Resim(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertIn("no FLEET_SCENE message: the log's scenario cannot be reconstructed",
                       result.stderr)
+
+    def test_an_inproc_run_cannot_be_re_simulated(self):
+        # Its controllers ran inside the world: no command of it is on the bus, so none is in the log.
+        scenario = self.tmp / "noisy_crowd.yaml"
+        inproc = self.tmp / "inproc"
+        result = self.fleet("run", str(scenario), "--out", str(inproc), "--moving", "10", "--inproc",
+                            "--max-time", "2")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        result = self.fleet("resim", str(inproc / "run.lcmlog"), "--out", self.out("inproc_resim"))
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertIn("no FLEET_COMMAND message to replay (a run with --inproc", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
 
 
 if __name__ == "__main__":

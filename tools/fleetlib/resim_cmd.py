@@ -24,9 +24,11 @@ commands instead of agents; every FLEET_WORLD frame is compared with the log's.
       log, summary and, with --video, a video; says where the runs part.
 
 Exit 0 identical (or a counterfactual that ran), 1 a frame differs (or the re-run failed), 2 the
-log cannot be re-simulated (no FLEET_SCENE, a realtime run) or bad flags."""
+log cannot be re-simulated (no FLEET_SCENE, a realtime run, no commands: an --inproc run) or bad
+flags."""
 
 SCENE_CHANNEL = "FLEET_SCENE"
+COMMAND_CHANNEL_PREFIX = "FLEET_COMMAND_"  # one robot's, or a batch's (FLEET_COMMAND_BATCH_<first>)
 WORLD_CHANNEL = "FLEET_WORLD"
 
 
@@ -48,10 +50,12 @@ def make_parser():
     return parser
 
 
-def read_log(log_path, fleet_types):
-    """(the first FLEET_SCENE, [FLEET_WORLD bytes by order]) of a log."""
+def read_log(log_path, fleet_types, counts=None):
+    """(the first FLEET_SCENE, [FLEET_WORLD bytes by order]) of a log; `counts`, when given,
+    gets the number of command messages (FLEET_COMMAND_*) under "commands"."""
     import lcm
     scene, frames = None, []
+    commands = 0
     try:
         log = lcm.EventLog(str(log_path), "r")
     except (OSError, IOError) as error:
@@ -60,6 +64,8 @@ def read_log(log_path, fleet_types):
         for event in log:
             if event.channel == WORLD_CHANNEL:
                 frames.append(bytes(event.data))
+            elif event.channel.startswith(COMMAND_CHANNEL_PREFIX):
+                commands += 1
             elif event.channel == SCENE_CHANNEL and scene is None:
                 try:
                     scene = fleet_types.scene_t.decode(event.data)
@@ -69,6 +75,8 @@ def read_log(log_path, fleet_types):
         print(f"resim: warning: stopped reading {log_path}: {error}", file=sys.stderr)
     finally:
         log.close()
+    if counts is not None:
+        counts["commands"] = commands
     return scene, frames
 
 
@@ -114,7 +122,8 @@ def resim_command(paths, argv):
                          EXIT_USAGE)
     pyenv.ensure_modules(paths, "resim", argv, ["lcm"])
     fleet_types = export_cmd.import_types(paths)
-    scene, old_frames = read_log(log_path, fleet_types)
+    counts = {}
+    scene, old_frames = read_log(log_path, fleet_types, counts)
     if scene is None:
         raise FleetError(f"{log_path}: no FLEET_SCENE message: the log's scenario cannot be "
                          "reconstructed (recorded before Fleet recorded its scenes?)", EXIT_USAGE)
@@ -123,6 +132,10 @@ def resim_command(paths, argv):
                          "re-simulated (a realtime run depends on the wall clock)", EXIT_USAGE)
     if not old_frames:
         raise FleetError(f"{log_path}: no FLEET_WORLD frame to compare with", EXIT_USAGE)
+    if counts["commands"] == 0:
+        raise FleetError(f"{log_path}: no FLEET_COMMAND message to replay (a run with --inproc keeps "
+                         "its commands inside the world): record it without --inproc to "
+                         "re-simulate it", EXIT_USAGE)
     if taking_over and args.from_tick >= len(old_frames):
         raise FleetError(f"--from-tick {args.from_tick}: the log has ticks 0..{len(old_frames) - 1}",
                          EXIT_USAGE)
