@@ -82,15 +82,21 @@ TEST(WorldPhysics, TwoRobotsDrivenTogetherCollideOnceEach) {
   EXPECT_EQ(at_fault[1], 1);
 }
 
-TEST(WorldPhysics, MovingObstaclePushesAParkedRobot) {
+// The open floor with one obstacle shuttling along y = lane_y_m at 1 m/s from
+// x = -10 and a robot parked at `robot_m`.
+Scenario one_shuttle(double lane_y_m, const Eigen::Vector2d& robot_m) {
   Scenario s = testing::open_floor();
   MovingObstacleSpec m;
   m.pattern = MovingPattern::kBackAndForth;
-  m.waypoints_m = {{-10.0, 0.0}, {10.0, 0.0}};
+  m.waypoints_m = {{-10.0, lane_y_m}, {10.0, lane_y_m}};
   m.speed_mps = 1.0;
   s.moving.push_back(m);
-  s.robots[0].start_m = {0.0, 0.0};
-  World dut(s);
+  s.robots[0].start_m = robot_m;
+  return s;
+}
+
+TEST(WorldPhysics, MovingObstaclePushesAParkedRobot) {
+  World dut(one_shuttle(0.0, {0.0, 0.0}));
   dut.set_robot_input(0, brake_input());
   int at_fault = 0;
   EXPECT_EQ(count_collisions(dut, 60 * 12, BodyKind::kMoving, &at_fault), 1);
@@ -103,14 +109,7 @@ TEST(WorldPhysics, MovingObstaclePushesAParkedRobot) {
 // touches nothing where ODE would have (its path's position a step later), and
 // one that reaches a robot is woken into the robot's island and pushes it.
 TEST(WorldPhysics, AMovingObstacleTouchingNothingMovesOnAsItsPathSays) {
-  Scenario s = testing::open_floor();
-  MovingObstacleSpec m;
-  m.pattern = MovingPattern::kBackAndForth;
-  m.waypoints_m = {{-10.0, 5.0}, {10.0, 5.0}};
-  m.speed_mps = 1.0;
-  s.moving.push_back(m);
-  s.robots[0].start_m = {0.0, -10.0};
-  World dut(s);
+  World dut(one_shuttle(5.0, {0.0, -10.0}));
   dut.set_robot_input(0, brake_input());
   std::vector<BodySnapshot> bodies;
   for (int i = 0; i < 120; ++i) dut.step();
