@@ -60,7 +60,6 @@ class UdpmSocket {
   // whole message; returns how many it completed, -1 when the socket failed.
   int drain(const Handler& on_message);
 
-
  private:
   int recv_fd_{-1};
   int send_fd_{-1};

@@ -17,12 +17,6 @@
 namespace fleet::sim {
 namespace {
 
-// Collision categories: who may touch whom (checked by ODE before any callback).
-constexpr unsigned long kCatGround = 1;
-constexpr unsigned long kCatStatic = 2;
-constexpr unsigned long kCatMoving = 4;
-constexpr unsigned long kCatRobot = 8;
-
 constexpr int kMaxContacts = 4;
 constexpr double kContactFriction = 0.3;
 constexpr double kBrakeDamping = 10.0;
@@ -52,14 +46,6 @@ void set_yaw(dBodyID body, double yaw_rad) {
 // The x axis of an upright body's rotation as ODE holds it (its first
 // column), so that our rays see the box ODE collides, to the bit.
 Eigen::Vector2d ode_axis_x(const dReal* rotation) { return {rotation[0], rotation[4]}; }
-
-// The floor-plane box a geom's AABB covers.
-void planar_aabb(dGeomID geom, Eigen::Vector2d* min_m, Eigen::Vector2d* max_m) {
-  dReal aabb[6];
-  dGeomGetAABB(geom, aabb);
-  *min_m = {aabb[0], aabb[2]};
-  *max_m = {aabb[1], aabb[3]};
-}
 
 // Whether the robot of `geom` drove into the other body at these contacts
 // (contact_fault.h); `sign` turns ODE's normal into the robot's outward one.
@@ -146,8 +132,6 @@ World::World(const Scenario& scenario, int threads)
   // The floor: robots are held on it (see step()), so it takes part in no collision test.
   dGeomID ground = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
   dGeomSetData(ground, &tags_.back());
-  dGeomSetCategoryBits(ground, kCatGround);
-  dGeomSetCollideBits(ground, 0);
   ode_->loose_geoms.push_back(ground);
 
   for (const BoxSpec& box : scenario.boxes) add_static_box(box);
@@ -196,8 +180,6 @@ World::World(const Scenario& scenario, int threads)
     ode_->loose_geoms.push_back(m.geom);
     dGeomSetBody(m.geom, m.body);
     dGeomSetData(m.geom, &tags_.back());
-    dGeomSetCategoryBits(m.geom, kCatMoving);
-    dGeomSetCollideBits(m.geom, kCatRobot);
     dynamic_geoms_.push_back(m.geom);
     if (m.pedestrian) {
       has_pedestrians_ = true;
@@ -230,8 +212,6 @@ World::World(const Scenario& scenario, int threads)
     ode_->loose_geoms.push_back(r.geom);
     dGeomSetBody(r.geom, r.body);
     dGeomSetData(r.geom, &tags_.back());
-    dGeomSetCategoryBits(r.geom, kCatRobot);
-    dGeomSetCollideBits(r.geom, kCatStatic | kCatMoving | kCatRobot);
     dynamic_geoms_.push_back(r.geom);
     robots_.push_back(r);
   }
@@ -296,8 +276,6 @@ void World::add_static_box(const BoxSpec& box) {
   dRFromAxisAndAngle(rotation, 0.0, 0.0, 1.0, box.yaw_rad);
   dGeomSetRotation(geom, rotation);
   dGeomSetData(geom, &tags_.back());
-  dGeomSetCategoryBits(geom, kCatStatic);
-  dGeomSetCollideBits(geom, kCatRobot);
   statics_.push_back({tags_.back(), box.center_m, box.yaw_rad, box.half_extents_m});
   static_aabbs_.emplace_back();
   dGeomGetAABB(geom, static_aabbs_.back().data());
@@ -343,14 +321,12 @@ void World::find_contacts() {
     Probe& probe = probes_[static_cast<size_t>(worker)];
     std::vector<PairContacts>& found = found_contacts_[i];
     found.clear();
-    Eigen::Vector2d lo;
-    Eigen::Vector2d hi;
-    planar_aabb(r.geom, &lo, &hi);
+    const std::array<double, 6>& mine = dynamic_aabbs_[moving_.size() + i];
     // Moving obstacles are filed where they stood after the last step: widen
     // the box by more than any of them moves in one.
     const Eigen::Vector2d slack = Eigen::Vector2d::Constant(kMovingSlack_m);
-    grid_->candidates(lo - slack, hi + slack, probe.statics, probe.dynamics, probe.scratch);
-    const std::array<double, 6>& mine = dynamic_aabbs_[moving_.size() + i];
+    grid_->candidates(Eigen::Vector2d(mine[0], mine[2]) - slack, Eigen::Vector2d(mine[1], mine[3]) + slack,
+                      probe.statics, probe.dynamics, probe.scratch);
     const auto collide = [&](dGeomID other, const std::array<double, 6>& box) {
       // Boxes apart have no contact: ODE's spaces test the same before dCollide.
       if (mine[0] > box[1] || box[0] > mine[1] || mine[2] > box[3] || box[2] > mine[3] || mine[4] > box[5] ||
