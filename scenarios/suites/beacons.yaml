@@ -13,7 +13,7 @@ families:
       - {scene: corridor_4, seeded: false, neighbours: true}
   - name: doorway
     scenes:
-      - {scene: doorway_8, seeded: false, neighbours: true}
+      - {scene: doorway_8, neighbours: true}
   - name: fleets
     scenes:
       - {scene: swap_2, seeded: false, neighbours: true}

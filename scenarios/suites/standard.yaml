@@ -23,7 +23,7 @@ families:
       - {scene: corridor_4, seeded: false}        # and four
   - name: doorway
     scenes:
-      - {scene: doorway_8, seeded: false}         # eight robots through one 6 m door
+      - doorway_8                                 # eight robots through one 6 m door, starts by the seed
   - name: fleets
     scenes:
       - {scene: swap_2, seeded: false}

@@ -123,6 +123,7 @@ struct Scenario {
   RobotBodySpec robot_body;
   SteppingSpec stepping;
   double goal_radius_m{2.0};  // a robot within this distance of its goal has reached it
+  double start_jitter_m{0.0};  // every start moved uniformly within +-this in x and y, by the seed
   std::vector<FaultSpec> faults;  // `faults:`, then fleet-sim --fault (fault_spec.h)
   // 0: the random static generators as the seed draws them; k > 0: the k-th
   // redraw, because the earlier ones blocked a robot (docs/scenarios.md, Seeds).

@@ -30,6 +30,8 @@ constexpr double kMaxTime_s = 1e7;
 // `seed` key is given.
 constexpr uint64_t kGeneratorSalt = 1ULL << 32;
 constexpr uint64_t kMovingSalt = 2ULL << 32;
+constexpr uint64_t kStartJitterSalt = 3ULL << 32;  // + the robot's index
+constexpr double kMaxStartJitter_m = 100.0;
 // Draws of the random static generators before a blocked layout is an error
 // (docs/scenarios.md "Seeds").
 constexpr int kMaxLayoutDraws = 64;
@@ -141,7 +143,7 @@ Scenario Parser::run(const Field& root) {
   const MapFields top(reader_, root,
                       {"name", "description", "seed", "arena", "boxes", "generators", "moving",
                        "pedestrians", "robots", "sensors", "robot", "stepping", "goal_radius_m",
-                       "faults"});
+                       "start_jitter_m", "faults"});
   scenario_.name = stem_of(reader_.source());
   if (auto f = top.get("name")) {
     scenario_.name = reader_.text(*f);
@@ -158,6 +160,12 @@ Scenario Parser::run(const Field& root) {
   if (auto f = top.get("sensors")) parse_sensors(*f);
   if (auto f = top.get("stepping")) parse_stepping(*f);
   if (auto f = top.get("goal_radius_m")) scenario_.goal_radius_m = reader_.positive(*f);
+  if (auto f = top.get("start_jitter_m")) {
+    scenario_.start_jitter_m = reader_.non_negative(*f);
+    if (scenario_.start_jitter_m > kMaxStartJitter_m) {
+      reader_.fail(*f, "start_jitter_m is capped at " + format_number(kMaxStartJitter_m) + " m");
+    }
+  }
   parse_robots(top.require("robots"));
   if (auto f = top.get("boxes")) parse_boxes(*f);
   if (auto f = top.get("generators")) parse_generators(*f);
@@ -292,6 +300,13 @@ RobotSpec Parser::parse_robot(const Field& field) {
   const Field goal = map.require("goal_m");
   robot.start_m = reader_.vec2(start);
   robot.goal_m = reader_.vec2(goal);
+  if (scenario_.start_jitter_m > 0.0) {
+    // Its own stream per robot: robots added or removed leave the others' draws alone.
+    SeededRandom random(derive_seed(scenario_.seed, kStartJitterSalt + scenario_.robots.size()));
+    const double j = scenario_.start_jitter_m;
+    const double dx = random.uniform(-j, j);
+    robot.start_m += Eigen::Vector2d(dx, random.uniform(-j, j));
+  }
   const Eigen::Vector2d to_goal = robot.goal_m - robot.start_m;
   // Facing the goal by default: the thesis robot turns there first anyway.
   robot.start_yaw_rad = map.angle_rad("yaw").value_or(

@@ -184,6 +184,37 @@ TEST(ScenarioParser, SameSeedSameScenarioOverrideChangesOnlyTheRandomParts) {
   EXPECT_NE(a.moving[4].waypoints_m, c.moving[4].waypoints_m);  // crowd re-drawn
 }
 
+TEST(ScenarioParser, StartJitterMovesEachStartBySeedWithinItsBound) {
+  const std::string yaml =
+      "arena: {size_m: 60}\n"
+      "start_jitter_m: 1.5\n"
+      "robots:\n"
+      "  - {start_m: [-10, 0], goal_m: [10, 0]}\n"
+      "  - {start_m: [-10, 10], goal_m: [10, 10], yaw_deg: 90}\n";
+  const Scenario a = parse_scenario(yaml, "j.yaml");
+  const Scenario b = parse_scenario(yaml, "j.yaml");
+  const Scenario c = parse_scenario(yaml, "j.yaml", 2);
+  EXPECT_DOUBLE_EQ(a.start_jitter_m, 1.5);
+  EXPECT_EQ(a.robots[0].start_m, b.robots[0].start_m);  // the same seed, the same starts
+  EXPECT_NE(a.robots[0].start_m, c.robots[0].start_m);  // another seed, other starts
+  EXPECT_NE(a.robots[0].start_m - Eigen::Vector2d(-10, 0), a.robots[1].start_m - Eigen::Vector2d(-10, 10));
+  for (const Scenario* s : {&a, &c}) {
+    EXPECT_LE((s->robots[0].start_m - Eigen::Vector2d(-10, 0)).cwiseAbs().maxCoeff(), 1.5);
+    EXPECT_LE((s->robots[1].start_m - Eigen::Vector2d(-10, 10)).cwiseAbs().maxCoeff(), 1.5);
+    EXPECT_EQ(s->robots[0].goal_m, Eigen::Vector2d(10, 0));  // goals stay
+    // Facing the goal from where it starts now, unless a yaw is given.
+    const Eigen::Vector2d to_goal = s->robots[0].goal_m - s->robots[0].start_m;
+    EXPECT_NEAR(s->robots[0].start_yaw_rad, std::atan2(to_goal.y(), to_goal.x()), 1e-12);
+    EXPECT_NEAR(s->robots[1].start_yaw_rad, kPi / 2, 1e-12);
+  }
+  const Scenario still = parse_scenario(kMinimal, "m.yaml", 5);
+  EXPECT_EQ(still.robots[0].start_m, Eigen::Vector2d(0, 0));  // no jitter: starts as written
+  expect_error("start_jitter_m: -1\nrobots: [{start_m: [0, 0], goal_m: [5, 0]}]\n", 1, "start_jitter_m",
+               "must be >= 0");
+  expect_error("start_jitter_m: 500\nrobots: [{start_m: [0, 0], goal_m: [5, 0]}]\n", 1, "start_jitter_m",
+               "capped at 100 m");
+}
+
 TEST(ScenarioParser, CrowdKeepsOutOfRobotStartsAndGoals) {
   const Scenario s = parse_scenario(
       "robots:\n"
