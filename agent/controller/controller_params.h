@@ -107,6 +107,8 @@ struct ControllerParams {
   double plan_stuck_s{6.0};          // no progress on the way this long: what is ahead counts as blocked
   double lane_offset_m{1.6};         // keep right: shift this far right of the way for robots ahead
   double lane_hold_s{3.0};
+  bool side_pass{true};              // robots only on the side rays this long: seek on, turning away from them only ...
+  double side_pass_after_s{3.0};     // ... instead of Table 3.1's Follow-Wall along them
   bool edge_past{false};             // on a way, a corner on one short diagonal: edge past it, no Backward Move
   bool map_turn_guard{false};        // on a way, turns on the spot are checked against the map's hits
   double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map

@@ -28,6 +28,11 @@ double seen_m(const RayReading& ray) {
   return ray.hit == HitKind::kNone ? ray.max_range_m : ray.range_m;
 }
 
+// Robots (or moving obstacles) on the side rays, and nothing else in range.
+bool beside_only(uint32_t mask, uint32_t dynamic) {
+  return mask != 0 && (mask & ~kLevel3Mask) == 0 && (mask & ~dynamic) == 0;
+}
+
 }  // namespace
 
 FleetController::FleetController(const ControllerParams& params)
@@ -287,6 +292,13 @@ Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dyna
     return command;
   }
   if (yield_ticks_left_ > 0) --yield_ticks_left_;
+  // Follow-Wall along robots beside is harmless while it heads for the aim
+  // (a queue at a door); for long and away from it, the robots beside drive
+  // the robot off its way.
+  if (p.side_pass && beside_only(mask, dynamic) && std::abs(heading_error_rad(o)) > kQuarterPi &&
+      static_cast<double>(beside_ticks_) * p.control_dt_s > p.side_pass_after_s) {
+    return pass_alongside(o, mask);
+  }
   if (mask != 0) {
     Command command = thesis_avoidance(p, o, mask);
     const double hold_n = p.mass_kg * p.damping_avoid * slow_mps;
@@ -316,6 +328,30 @@ Command FleetController::squeeze_through(const Observation& o) const {
   command.turn_force_n = yaw_rate_turn_force_n(rate_radps, o.yaw_rate_radps, p);
   command.forward_force_n =
       speed_force_n(p.dynamic_slow_factor * p.v_safe_mps, o.forward_speed_mps, p.damping_avoid, p);
+  return command;
+}
+
+Command FleetController::pass_alongside(const Observation& o, uint32_t mask) const {
+  // Only robots beside: traffic, not a wall. Table 3.1's Follow-Wall drives
+  // straight on, and two robots side by side that each follow the other drive
+  // on together, away from both goals. Seek on instead, slowly, turning away
+  // from them only. One that must turn towards a robot on its right lets it
+  // draw ahead; towards one on its left it holds its speed and draws ahead.
+  const ControllerParams& p = params_;
+  const double slow_mps = p.v_safe_mps * p.dynamic_slow_factor;
+  Command command = fleet_goal_seeking(p, o);
+  const double error_rad = heading_error_rad(o);
+  const uint32_t towards = error_rad > 0.0 ? bit(kLeft) : bit(kRight);
+  double target_mps = slow_mps;
+  if ((mask & towards) != 0) {
+    command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
+    if (towards == bit(kRight)) target_mps = 0.5 * slow_mps;
+    command.forward_force_n = speed_force_n(target_mps, o.forward_speed_mps, p.damping_avoid, p);
+    command.linear_damping = p.damping_avoid;
+  } else if (o.forward_speed_mps > slow_mps) {
+    command.forward_force_n = std::min(command.forward_force_n, p.mass_kg * command.linear_damping * slow_mps);
+  }
+  command.behavior = Behavior::kForwardMove;
   return command;
 }
 
@@ -691,6 +727,7 @@ Command FleetController::step(const Observation& o) {
       dynamic &= ~moving;
     }
   }
+  beside_ticks_ = beside_only(mask, dynamic) ? beside_ticks_ + 1 : 0;
   on_way_ = params_.plan && update_way(o);
   const Observation& aim = on_way_ ? guided_ : o;
   if (on_way_) mask = way_mask(o, mask, dynamic);

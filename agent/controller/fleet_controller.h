@@ -62,6 +62,7 @@ class FleetController : public Controller {
   Command seek(const Observation& observation, uint32_t mask, uint32_t dynamic);
   Command follow_wall(const Observation& observation) const;
   Command squeeze_through(const Observation& observation) const;
+  Command pass_alongside(const Observation& observation, uint32_t mask) const;
   bool dynamic_ahead(const Observation& observation) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);
@@ -100,6 +101,7 @@ class FleetController : public Controller {
   double entry_distance_m_{0.0};
   int64_t follow_ticks_{0};
   int64_t yield_ticks_left_{0};  // keep-right stays on this many more ticks
+  int64_t beside_ticks_{0};      // ticks in a row with robots on the side rays and nothing else
   RangeRateTracker tracker_;
   StaticHitMemory memory_;
   MovingAction moving_action_{MovingAction::kNone};

@@ -65,6 +65,52 @@ TEST_F(AgentFleetControllerTest, CloseRobotAheadBacksOffToTheRight) {
   EXPECT_GE(c.forward_force_n, thesis.forward_force_n) << "backs off no faster than back_off_mps";
 }
 
+// Two robots side by side, each on the other's side ray, with goals off to
+// one side: Follow-Wall drove both straight on together (circle_32: 160 s away
+// from both goals). After side_pass_after_s the one that can turn away does.
+Observation beside_robot(int side_ray, double goal_y_m) {
+  Observation o = clear_observation();
+  o.forward_speed_mps = 0.6;
+  o.goal_x_m = -10.0;
+  o.goal_y_m = goal_y_m;  // behind, to the left (> 0) or the right (< 0)
+  hit(o, side_ray, 3.0, HitKind::kRobot);
+  return o;
+}
+
+TEST_F(AgentFleetControllerTest, ARobotOnlyBesideIsFollowedAsAWallForAWhileThenPassedTurningAway) {
+  const Observation o = beside_robot(kRight, 20.0);  // robot right, goal left
+  const int ticks = static_cast<int>(params_.side_pass_after_s / params_.control_dt_s);
+  for (int i = 0; i < ticks - 1; ++i) EXPECT_EQ(dut_.step(o).behavior, Behavior::kFollowWall) << i;
+  Command c;
+  for (int i = 0; i < 5; ++i) c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kForwardMove);
+  EXPECT_GT(c.turn_force_n, 0.0) << "turns left, away from the robot, towards the goal";
+}
+
+TEST_F(AgentFleetControllerTest, PassingARobotBesideNeverTurnsTowardsIt) {
+  const Observation o = beside_robot(kLeft, 20.0);  // robot left, goal left
+  Command c;
+  for (int i = 0; i < 400; ++i) c = dut_.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kForwardMove);
+  EXPECT_LE(c.turn_force_n, 1e-9) << "no turn into the robot on the left";
+  EXPECT_GT(c.forward_force_n, 0.0) << "draws ahead of it";
+  const double ahead_n = c.forward_force_n;
+  FleetController yielder(params_);
+  const Observation r = beside_robot(kRight, -20.0);  // robot right, goal right
+  for (int i = 0; i < 400; ++i) c = yielder.step(r);
+  EXPECT_GE(c.turn_force_n, -1e-9) << "no turn into the robot on the right";
+  EXPECT_LT(c.forward_force_n, ahead_n) << "slows to let it draw ahead";
+}
+
+TEST_F(AgentFleetControllerTest, SidePassOffFollowsTheRobotBesideAsAWall) {
+  params_.side_pass = false;
+  FleetController plain(params_);
+  const Observation o = beside_robot(kRight, 20.0);
+  Command c;
+  for (int i = 0; i < 400; ++i) c = plain.step(o);
+  EXPECT_EQ(c.behavior, Behavior::kFollowWall);
+}
+
 TEST_F(AgentFleetControllerTest, StaticFrontHitTurnsTowardsTheGoalSide) {
   Observation o = clear_observation();
   o.goal_x_m = 20.0;
