@@ -109,6 +109,8 @@ struct ControllerParams {
   double lane_hold_s{3.0};
   bool side_pass{true};              // robots only on the side rays this long: seek on, turning away from them only ...
   double side_pass_after_s{3.0};     // ... instead of Table 3.1's Follow-Wall along them
+  bool diagonal_pass{true};          // a robot held on one short diagonal this long: turn away and pass it ...
+  double diagonal_pass_after_s{2.0}; // ... instead of Backward Move and goal seeking taking turns at its threshold
   bool edge_past{false};             // on a way, a corner on one short diagonal: edge past it, no Backward Move
   bool map_turn_guard{false};        // on a way, turns on the spot are checked against the map's hits
   double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map

@@ -33,6 +33,12 @@ bool beside_only(uint32_t mask, uint32_t dynamic) {
   return mask != 0 && (mask & ~kLevel3Mask) == 0 && (mask & ~dynamic) == 0;
 }
 
+// The short and long diagonal and the side ray of one side (-1 right, +1 left).
+uint32_t side_rays(int side) {
+  return side < 0 ? bit(kFrontRightShort) | bit(kFrontRightLong) | bit(kRight)
+                  : bit(kFrontLeftShort) | bit(kFrontLeftLong) | bit(kLeft);
+}
+
 }  // namespace
 
 FleetController::FleetController(const ControllerParams& params)
@@ -243,6 +249,14 @@ Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dyna
   const double slow_mps = p.v_safe_mps * p.dynamic_slow_factor;
   const uint32_t right_blocked = (mask & ~dynamic) & (bit(kFrontRightLong) | bit(kRight));
 
+  // Only robots on that side, nothing static close: in a knot of robots turning
+  // away turns into the next one.
+  if (p.diagonal_pass && diagonal_side_ != 0 &&
+      static_cast<double>(diagonal_ticks_) * p.control_dt_s > p.diagonal_pass_after_s &&
+      (mask & ~side_rays(diagonal_side_)) == 0 && (mask & ~dynamic & kLevel1Mask) == 0) {
+    return pass_diagonal_robot(o, mask);
+  }
+
   const uint32_t both_short = bit(kFrontLeftShort) | bit(kFrontRightShort);
   if ((mask & kLevel1Mask) == both_short && (dynamic & both_short) == 0) {
     return squeeze_through(o);
@@ -353,6 +367,48 @@ Command FleetController::pass_alongside(const Observation& o, uint32_t mask) con
   }
   command.behavior = Behavior::kForwardMove;
   return command;
+}
+
+void FleetController::track_diagonal_robot(uint32_t mask, uint32_t dynamic) {
+  const uint32_t robots = mask & dynamic;
+  const bool right = (robots & bit(kFrontRightShort)) != 0;
+  const bool left = (robots & bit(kFrontLeftShort)) != 0;
+  if (right != left) {
+    const int side = right ? -1 : 1;
+    if (side != diagonal_side_) diagonal_ticks_ = 0;
+    diagonal_side_ = side;
+    ++diagonal_ticks_;
+    diagonal_gap_ticks_ = 0;
+    return;
+  }
+  if (diagonal_side_ == 0) return;
+  // Backing off moves it to the long diagonal or the side ray: it is still there.
+  if ((robots & side_rays(diagonal_side_)) != 0) {
+    diagonal_gap_ticks_ = 0;
+  } else if (static_cast<double>(++diagonal_gap_ticks_) * params_.control_dt_s > 1.0) {
+    diagonal_side_ = 0;
+    diagonal_ticks_ = 0;
+  }
+}
+
+Command FleetController::pass_diagonal_robot(const Observation& o, uint32_t mask) const {
+  // A robot that stays off one front corner (parked at its goal, or queued) is
+  // where Backward Move and goal seeking take turns: one backs out of the
+  // doubled threshold, the other turns back into it, for as long as it stays.
+  // Turn away until the short diagonal is clear, then seek on past it without
+  // turning towards it.
+  const ControllerParams& p = params_;
+  const uint32_t near_short = diagonal_side_ < 0 ? bit(kFrontRightShort) : bit(kFrontLeftShort);
+  if ((mask & near_short) != 0) {
+    const double rate_radps = room_to_turn(p, o) ? 0.5 : p.tight_turn_radps;
+    Command command;
+    command.behavior = Behavior::kForwardMove;
+    command.linear_damping = p.damping_avoid;
+    command.turn_force_n = yaw_rate_turn_force_n(-diagonal_side_ * rate_radps, o.yaw_rate_radps, p);
+    command.forward_force_n = speed_force_n(0.0, o.forward_speed_mps, p.damping_avoid, p);
+    return command;
+  }
+  return pass_alongside(o, diagonal_side_ < 0 ? bit(kRight) : bit(kLeft));
 }
 
 Command FleetController::follow_wall(const Observation& o) const {
@@ -728,6 +784,7 @@ Command FleetController::step(const Observation& o) {
     }
   }
   beside_ticks_ = beside_only(mask, dynamic) ? beside_ticks_ + 1 : 0;
+  track_diagonal_robot(mask, dynamic);
   on_way_ = params_.plan && update_way(o);
   const Observation& aim = on_way_ ? guided_ : o;
   if (on_way_) mask = way_mask(o, mask, dynamic);

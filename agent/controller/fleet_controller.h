@@ -63,6 +63,9 @@ class FleetController : public Controller {
   Command follow_wall(const Observation& observation) const;
   Command squeeze_through(const Observation& observation) const;
   Command pass_alongside(const Observation& observation, uint32_t mask) const;
+  // Counts how long a robot has been on one short diagonal (diagonal_pass).
+  void track_diagonal_robot(uint32_t mask, uint32_t dynamic);
+  Command pass_diagonal_robot(const Observation& observation, uint32_t mask) const;
   bool dynamic_ahead(const Observation& observation) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);
@@ -102,6 +105,9 @@ class FleetController : public Controller {
   int64_t follow_ticks_{0};
   int64_t yield_ticks_left_{0};  // keep-right stays on this many more ticks
   int64_t beside_ticks_{0};      // ticks in a row with robots on the side rays and nothing else
+  int diagonal_side_{0};         // a robot held on this side's short diagonal: -1 right, +1 left, 0 none
+  int64_t diagonal_ticks_{0};    // ticks it was on that short diagonal
+  int64_t diagonal_gap_ticks_{0};  // ticks since a robot was last on that side's rays
   RangeRateTracker tracker_;
   StaticHitMemory memory_;
   MovingAction moving_action_{MovingAction::kNone};
