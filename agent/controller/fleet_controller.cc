@@ -22,6 +22,10 @@ namespace fleet::agent {
 namespace {
 
 constexpr double kDegToRad = kPi / 180.0;
+// diagonal_pass: the yaw rate of the turn away (with room to turn), and how long
+// that side's rays may see no robot before the count starts again.
+constexpr double kDiagonalPassTurnRadps = 0.5;
+constexpr double kDiagonalForget_s = 1.0;
 
 // Range of a ray, or its full reach when it saw nothing.
 double seen_m(const RayReading& ray) {
@@ -385,7 +389,7 @@ void FleetController::track_diagonal_robot(uint32_t mask, uint32_t dynamic) {
   // Backing off moves it to the long diagonal or the side ray: it is still there.
   if ((robots & side_rays(diagonal_side_)) != 0) {
     diagonal_gap_ticks_ = 0;
-  } else if (static_cast<double>(++diagonal_gap_ticks_) * params_.control_dt_s > 1.0) {
+  } else if (static_cast<double>(++diagonal_gap_ticks_) * params_.control_dt_s > kDiagonalForget_s) {
     diagonal_side_ = 0;
     diagonal_ticks_ = 0;
   }
@@ -400,7 +404,7 @@ Command FleetController::pass_diagonal_robot(const Observation& o, uint32_t mask
   const ControllerParams& p = params_;
   const uint32_t near_short = diagonal_side_ < 0 ? bit(kFrontRightShort) : bit(kFrontLeftShort);
   if ((mask & near_short) != 0) {
-    const double rate_radps = room_to_turn(p, o) ? 0.5 : p.tight_turn_radps;
+    const double rate_radps = room_to_turn(p, o) ? kDiagonalPassTurnRadps : p.tight_turn_radps;
     Command command;
     command.behavior = Behavior::kForwardMove;
     command.linear_damping = p.damping_avoid;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 
 #include "agent/controller/control_math.h"
@@ -115,15 +116,14 @@ TEST_F(AgentFleetControllerTest, SidePassOffFollowsTheRobotBesideAsAWall) {
 // Move backs out of its doubled threshold, goal seeking turns back into it, for
 // as long as it stays (doorway_8: 30 s and more). After diagonal_pass_after_s
 // the robot turns away from it instead, and then drives on past it.
-Observation robot_off_the_corner(int short_ray, int long_ray, double range_m) {
+Observation robot_on(std::initializer_list<int> rays, double range_m) {
   Observation o = clear_observation();  // goal straight ahead
-  hit(o, short_ray, range_m, HitKind::kRobot);
-  hit(o, long_ray, range_m, HitKind::kRobot);
+  for (int ray : rays) hit(o, ray, range_m, HitKind::kRobot);
   return o;
 }
 
 TEST_F(AgentFleetControllerTest, ARobotHeldOffOneFrontCornerIsPassedTurningAwayFromIt) {
-  const Observation o = robot_off_the_corner(kFrontRightShort, kFrontRightLong, 2.0);
+  const Observation o = robot_on({kFrontRightShort, kFrontRightLong}, 2.0);
   const int ticks = static_cast<int>(params_.diagonal_pass_after_s / params_.control_dt_s);
   for (int i = 0; i < ticks - 1; ++i) EXPECT_EQ(dut_.step(o).behavior, Behavior::kBackwardMove) << i;
   Command c;
@@ -132,7 +132,7 @@ TEST_F(AgentFleetControllerTest, ARobotHeldOffOneFrontCornerIsPassedTurningAwayF
   EXPECT_GT(c.turn_force_n, 0.0) << "turns left, away from the robot on the right";
   EXPECT_GE(c.forward_force_n, 0.0) << "on the spot, not backing into what is behind";
   // Turned far enough: the robot is on the long diagonal only, the goal to the right.
-  Observation past = robot_off_the_corner(kFrontRightLong, kFrontRightLong, 3.5);
+  Observation past = robot_on({kFrontRightLong}, 3.5);
   past.goal_y_m = -5.0;
   c = dut_.step(past);
   EXPECT_EQ(c.behavior, Behavior::kForwardMove);
@@ -141,11 +141,11 @@ TEST_F(AgentFleetControllerTest, ARobotHeldOffOneFrontCornerIsPassedTurningAwayF
 }
 
 TEST_F(AgentFleetControllerTest, ADiagonalPassNeedsTheRobotAloneOnItsSide) {
-  Observation knot = robot_off_the_corner(kFrontLeftShort, kFrontLeftLong, 2.0);
+  Observation knot = robot_on({kFrontLeftShort, kFrontLeftLong}, 2.0);
   hit(knot, kFrontRightLong, 4.0, HitKind::kRobot);  // another robot on the other side
   params_.diagonal_pass = false;
   FleetController plain(params_);
-  const Observation alone = robot_off_the_corner(kFrontLeftShort, kFrontLeftLong, 2.0);
+  const Observation alone = robot_on({kFrontLeftShort, kFrontLeftLong}, 2.0);
   for (int i = 0; i < 400; ++i) {
     ASSERT_NE(dut_.step(knot).behavior, Behavior::kForwardMove) << "in a knot turning away turns into the next one";
     ASSERT_EQ(plain.step(alone).behavior, Behavior::kBackwardMove) << "diagonal_pass=0: Table 3.1";
