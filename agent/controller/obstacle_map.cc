@@ -58,9 +58,13 @@ void ObstacleMap::count_disks(int ix, int iy, int delta) {
 }
 
 bool ObstacleMap::mark_guessed(const Eigen::Vector2d& point_m) {
-  if (!mark_occupied(point_m)) return false;
   const Eigen::Vector2i cell = cell_of(point_m);
+  if (!inside(cell.x(), cell.y())) return false;
   const size_t i = index(cell.x(), cell.y());
+  // Guessed again, or seen already: as it was (mark_occupied would take a
+  // second guess for a sighting, and the guess would stay for good).
+  if (occupants_.count(static_cast<uint32_t>(i)) != 0) return false;
+  mark_occupied(point_m);
   occupants_.at(static_cast<uint32_t>(i)).guessed = true;
   guessed_.push_back(i);
   return true;

@@ -204,6 +204,21 @@ TEST(AgentObstacleMapTest, GuessedCellsAreFreedAgainButWhatARaySawStays) {
   EXPECT_EQ(map.occupied_cells(), 1);
 }
 
+TEST(AgentObstacleMapTest, AGuessMadeTwiceIsStillAGuess) {
+  // Two stalls in one place guess the same cells: they stay guesses, freed
+  // with the rest (once, the second guess counted as a sighting and closed the
+  // gap for good: clutter_10 seed 18).
+  ObstacleMap map({0.0, 0.0}, {10.0, 0.0}, spec());
+  EXPECT_TRUE(map.mark_guessed({5.0, 0.0}));
+  EXPECT_FALSE(map.mark_guessed({5.0, 0.0})) << "not new";
+  EXPECT_EQ(map.clear_guesses(), 1);
+  EXPECT_EQ(map.occupied_cells(), 0);
+  map.mark_occupied({5.0, 2.0});
+  EXPECT_FALSE(map.mark_guessed({5.0, 2.0})) << "seen already";
+  EXPECT_EQ(map.clear_guesses(), 0);
+  EXPECT_EQ(map.occupied_cells(), 1);
+}
+
 TEST(AgentGridPathTest, AWayClosedOnlyByGuessesIsFoundAgain) {
   // A corridor whose only gap a stall guessed blocked: the controller's
   // replan forgets the guesses when they leave no way (FleetController::replan).
