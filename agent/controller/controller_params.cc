@@ -127,6 +127,8 @@ const std::vector<Spec>& specs() {
           "fleet: no turn or forward push brings the hull this near a remembered hit"),
       num("guard_turn_rad", &P::guard_turn_rad, B::kPositive, "rad",
           "fleet: how far ahead the hull guard checks a turn"),
+      flag("guard_escape", &P::guard_escape,
+           "fleet: a turn on the spot the hull guard blocks drives forward or back, whichever frees it sooner (0: always back)"),
       flag("moving_avoid", &P::moving_avoid,
            "fleet: moving obstacles are yielded to, backed off from and their lane cleared, "
            "using the change of range between ticks"),

@@ -74,6 +74,37 @@ bool turn_blocked(const std::vector<Eigen::Vector2d>& points, double half_m, dou
   return false;
 }
 
+namespace {
+
+// True when driving straight by travel_m (either sign) sweeps the hull within
+// margin_m of a point.
+bool travel_blocked(const std::vector<Eigen::Vector2d>& points, double half_m, double margin_m, double travel_m) {
+  for (const Eigen::Vector2d& p : points) {
+    const double ahead_m = travel_m > 0.0 ? p.x() : -p.x();
+    if (ahead_m > half_m - 0.05 && ahead_m < half_m + std::abs(travel_m) + margin_m &&
+        std::abs(p.y()) < half_m + 0.5 * margin_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+double turn_escape_m(const std::vector<Eigen::Vector2d>& points, double half_m, double margin_m, int direction,
+                     double look_ahead_rad, double max_m) {
+  constexpr double kStep_m = 0.1;
+  std::vector<Eigen::Vector2d> moved(points.size());
+  for (double travel = kStep_m; travel <= max_m + 1e-9; travel += kStep_m) {
+    for (const double s : {travel, -travel}) {
+      if (travel_blocked(points, half_m, margin_m, s)) continue;
+      for (size_t i = 0; i < points.size(); ++i) moved[i] = points[i] - Eigen::Vector2d(s, 0.0);
+      if (!turn_blocked(moved, half_m, margin_m, direction, look_ahead_rad)) return s;
+    }
+  }
+  return 0.0;
+}
+
 bool apply_hull_guard(const ControllerParams& p, const std::vector<Eigen::Vector2d>& points,
                       double yaw_rate_radps, double forward_speed_mps, Command& command) {
   bool changed = apply_turn_guard(p, points, yaw_rate_radps, forward_speed_mps, command);
@@ -103,8 +134,15 @@ bool apply_turn_guard(const ControllerParams& p, const std::vector<Eigen::Vector
     // A turn on the spot that a corner blocks would leave the robot standing
     // forever: back away from the corner first, unless something is behind.
     const double hold_n = p.mass_kg * command.linear_damping * 0.05;
-    if (command.forward_force_n <= hold_n &&
-        !backward_blocked(points, p.robot_half_extent_m, p.guard_margin_m)) {
+    const double escape_m = command.forward_force_n <= hold_n && p.guard_escape
+                                ? turn_escape_m(points, p.robot_half_extent_m, p.guard_margin_m, direction != 0 ? direction : spinning,
+                                                p.guard_turn_rad, 2.0 * p.robot_half_extent_m)
+                                : 0.0;
+    if (escape_m != 0.0) {
+      command.forward_force_n =
+          speed_force_n(std::copysign(p.back_off_mps, escape_m), forward_speed_mps, command.linear_damping, p);
+    } else if (command.forward_force_n <= hold_n &&
+               !backward_blocked(points, p.robot_half_extent_m, p.guard_margin_m)) {
       command.forward_force_n =
           speed_force_n(-p.back_off_mps, forward_speed_mps, command.linear_damping, p);
     }

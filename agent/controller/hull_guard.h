@@ -50,9 +50,17 @@ bool backward_blocked(const std::vector<Eigen::Vector2d>& points, double half_ex
 bool turn_blocked(const std::vector<Eigen::Vector2d>& points, double half_extent_m,
                   double margin_m, int direction, double look_ahead_rad);
 
+// How far to drive straight (forward > 0, back < 0) before turning in
+// `direction` no longer brings the hull within margin_m of a point: the
+// shortest of forward and back up to max_m, with nothing on the way there;
+// 0 when neither frees the turn. A corner beside the front half of a side
+// clears by backing away, one beside the rear half by driving on.
+double turn_escape_m(const std::vector<Eigen::Vector2d>& points, double half_extent_m, double margin_m,
+                     int direction, double look_ahead_rad, double max_m);
+
 // Stops a turn or a forward push that the points block: the yaw rate is
-// braked to zero (and a blocked turn on the spot backs off, when nothing is
-// remembered behind) and the forward push becomes a back-off. Returns true when
+// braked to zero (and a blocked turn on the spot drives to where it is free:
+// turn_escape_m with guard_escape, else back, when nothing is remembered behind) and the forward push becomes a back-off. Returns true when
 // it changed the command.
 bool apply_hull_guard(const ControllerParams& params, const std::vector<Eigen::Vector2d>& points,
                       double yaw_rate_radps, double forward_speed_mps, Command& command);

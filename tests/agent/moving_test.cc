@@ -174,6 +174,41 @@ TEST(AgentHullGuardTest, BlocksTheTurnThatSweepsACornerIntoAPoint) {
   EXPECT_FALSE(turn_blocked({{3.0, 0.0}}, 1.0, 0.2, +1, 0.3)) << "out of reach";
 }
 
+TEST(AgentHullGuardTest, ABlockedTurnDrivesToWhereItIsFree) {
+  // A cube face 0.2 m off the right side (clutter_15 seed 13): a right turn
+  // swings the front half of that side into what lies beside it there, and
+  // the rear half away from it.
+  const std::vector<Eigen::Vector2d> front_half{{0.6, -1.2}, {0.3, -1.2}};
+  ASSERT_TRUE(turn_blocked(front_half, 1.0, 0.2, -1, 0.3));
+  EXPECT_GT(turn_escape_m(front_half, 1.0, 0.2, -1, 0.3, 2.0), 0.0) << "drive on until it is beside the rear half";
+  // A corner off the front face's left half: a right turn swings the front-left
+  // corner forward into it; backing off frees the turn.
+  const std::vector<Eigen::Vector2d> ahead{{1.15, 0.6}};
+  ASSERT_TRUE(turn_blocked(ahead, 1.0, 0.2, -1, 0.3));
+  EXPECT_LT(turn_escape_m(ahead, 1.0, 0.2, -1, 0.3, 2.0), 0.0);
+  // Walls ahead and behind as well: neither way is open.
+  std::vector<Eigen::Vector2d> boxed = front_half;
+  boxed.push_back({1.1, 0.0});
+  boxed.push_back({-1.1, 0.0});
+  EXPECT_EQ(turn_escape_m(boxed, 1.0, 0.2, -1, 0.3, 2.0), 0.0);
+}
+
+TEST(AgentHullGuardTest, WithGuardEscapeABlockedTurnOnTheSpotDrivesOnInsteadOfBackingOff) {
+  ControllerParams params = testing::reactive_fleet_params();
+  const std::vector<Eigen::Vector2d> beside_front_half{{0.6, -1.2}, {0.3, -1.2}};
+  Command turn_right;
+  turn_right.turn_force_n = -40.0;
+  turn_right.linear_damping = params.damping_goal;
+  Command escaped = turn_right;
+  apply_hull_guard(params, beside_front_half, 0.0, 0.0, escaped);
+  EXPECT_EQ(escaped.turn_force_n, 0.0);
+  EXPECT_GT(escaped.forward_force_n, 0.0);
+  params.guard_escape = false;
+  Command backed = turn_right;
+  apply_hull_guard(params, beside_front_half, 0.0, 0.0, backed);
+  EXPECT_LT(backed.forward_force_n, 0.0) << "guard_escape=0: back off, as before";
+}
+
 TEST(AgentHullGuardTest, MemoryForgetsOldHitsAndMovesWithTheRobot) {
   StaticHitMemory dut(3);
   Observation o = clear_observation();
