@@ -177,6 +177,8 @@ const std::vector<Spec>& specs() {
           "fleet: extra cost per metre of way near static hits"),
       num("plan_lookahead_m", &P::plan_lookahead_m, B::kPositive, "m",
           "fleet: steer for the way's point this far ahead"),
+      flag("plan_in_sight", &P::plan_in_sight,
+           "fleet: steer for a nearer point of the way where the line to plan_lookahead_m's would cut a bend's corner"),
       num("plan_replan_s", &P::plan_replan_s, B::kPositive, "s",
           "fleet: plan again at least this often while the map changes"),
       num("plan_emergency_m", &P::plan_emergency_m, B::kNonNegative, "m",

@@ -103,6 +103,7 @@ struct ControllerParams {
   double plan_soft_m{2.6};           // ways this near a static hit cost more ...
   double plan_near_cost{2.0};        // ... by this factor per metre
   double plan_lookahead_m{3.0};      // steer for the way's point this far ahead
+  bool plan_in_sight{true};          // ... or nearer, where the line to it would cut a bend's corner
   double plan_replan_s{0.5};         // plan again at least this often while the map changes
   double plan_emergency_m{0.6};      // on a way, static hits count for Table 3.1 only this near the hull
   double plan_stuck_s{6.0};          // no progress on the way this long: what is ahead counts as blocked

@@ -456,6 +456,17 @@ Command FleetController::follow_wall(const Observation& o) const {
 
 // ---- the way on the map -------------------------------------------------------------------
 
+Eigen::Vector2d FleetController::way_point_ahead(const Eigen::Vector2d& position_m) {
+  const Eigen::Vector2d far = carrot_on_path(path_, position_m, params_.plan_lookahead_m, &path_index_);
+  if (!params_.plan_in_sight) return far;
+  // Towards the point in sight, as far off as the look-ahead's: goal seeking
+  // brakes for its aim, and the way goes on beyond it.
+  const Eigen::Vector2d near = carrot_in_sight(*map_, path_, position_m, params_.plan_lookahead_m, &path_index_);
+  const Eigen::Vector2d towards = near - position_m;
+  if (towards.norm() < 1e-6) return far;
+  return position_m + towards.normalized() * (far - position_m).norm();
+}
+
 double FleetController::way_remaining_m(const Eigen::Vector2d& position_m) const {
   if (path_.empty()) return 0.0;
   const size_t i = std::min(path_index_, path_.size() - 1);
@@ -532,7 +543,7 @@ bool FleetController::update_way(const Observation& o) {
   // The last stretch aims at the goal itself (it may lie on a face, inside the clearance).
   Eigen::Vector2d carrot = (goal - position).norm() < p.plan_lookahead_m + 1.0
                                ? goal
-                               : carrot_on_path(path_, position, p.plan_lookahead_m, &path_index_);
+                               : way_point_ahead(position);
   if (lane_ticks_left_ > 0) {
     --lane_ticks_left_;
     carrot = lane_shift(carrot, o);
@@ -572,7 +583,7 @@ bool FleetController::update_way(const Observation& o) {
     replan(o);
     stalls_ = stalls;  // replan() resets the progress record, not the count of stalls
     if (path_.empty()) return false;
-    carrot = carrot_on_path(path_, position, p.plan_lookahead_m, &path_index_);
+    carrot = way_point_ahead(position);
   }
   guided_ = o;
   guided_.goal_x_m = carrot.x();

@@ -92,6 +92,8 @@ class FleetController : public Controller {
   void collect_arc_points(const Observation& observation);
   Eigen::Vector2d lane_shift(const Eigen::Vector2d& carrot_m, const Observation& observation) const;
   double way_remaining_m(const Eigen::Vector2d& position_m) const;
+  // The point to steer for on the way (plan_lookahead_m, plan_in_sight); advances path_index_.
+  Eigen::Vector2d way_point_ahead(const Eigen::Vector2d& position_m);
 
   ControllerParams params_;
   Thresholds thresholds_;

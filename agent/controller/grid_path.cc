@@ -183,6 +183,63 @@ Eigen::Vector2d carrot_on_path(const std::vector<Eigen::Vector2d>& path, const E
   return path.back();
 }
 
+namespace {
+
+// 2 blocked, 1 close to an obstacle, 0 neither.
+int clearance_level(const ObstacleMap& map, const Eigen::Vector2d& point_m) {
+  const Eigen::Vector2i cell = map.cell_of(point_m);
+  if (map.blocked(cell.x(), cell.y())) return 2;
+  return map.close_to_obstacle(cell.x(), cell.y()) ? 1 : 0;
+}
+
+// The highest clearance_level along the segment, sampled every half cell.
+int segment_level(const ObstacleMap& map, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m) {
+  const double length_m = (to_m - from_m).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_m / (0.5 * map.cell_m()))));
+  int level = 0;
+  for (int k = 1; k <= steps && level < 2; ++k) {
+    level = std::max(level, clearance_level(map, from_m + (to_m - from_m) * (static_cast<double>(k) / steps)));
+  }
+  return level;
+}
+
+}  // namespace
+
+Eigen::Vector2d carrot_in_sight(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path,
+                                const Eigen::Vector2d& position_m, double lookahead_m, size_t* from_index) {
+  const Eigen::Vector2d far = carrot_on_path(path, position_m, lookahead_m, from_index);
+  if (path.size() < 2) return far;
+  // The path from its nearest point to the carrot, sampled every half cell,
+  // with the highest level met so far at each sample.
+  const double step_m = 0.5 * map.cell_m();
+  std::vector<Eigen::Vector2d> samples;
+  std::vector<int> allowed;
+  int level = clearance_level(map, position_m);
+  double left_m = lookahead_m;
+  for (size_t i = *from_index + 1; i < path.size() && left_m > 0.0; ++i) {
+    const Eigen::Vector2d a = path[i - 1];
+    const double length_m = (path[i] - a).norm();
+    const double span_m = std::min(length_m, left_m);
+    for (double d = step_m; d <= span_m + 1e-9; d += step_m) {
+      const Eigen::Vector2d point = a + (path[i] - a) * (d / std::max(length_m, 1e-9));
+      level = std::max(level, clearance_level(map, point));
+      samples.push_back(point);
+      allowed.push_back(level);
+    }
+    left_m -= length_m;
+  }
+  if (samples.empty()) return far;
+  // The far carrot itself first (it may lie between samples), then nearer
+  // ones, but none nearer than half the look-ahead: the heading to so near a
+  // point swings with every step.
+  if (segment_level(map, position_m, far) <= allowed.back()) return far;
+  const size_t nearest = std::min(samples.size() - 1, static_cast<size_t>(0.5 * lookahead_m / step_m));
+  for (size_t k = samples.size(); k-- > nearest + 1;) {
+    if (segment_level(map, position_m, samples[k]) <= allowed[k]) return samples[k];
+  }
+  return samples[nearest];
+}
+
 bool path_blocked_ahead(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path, size_t from, double reach_m) {
   double walked = 0.0;
   for (size_t i = from; i < path.size() && walked <= reach_m; ++i) {

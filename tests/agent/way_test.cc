@@ -219,6 +219,29 @@ TEST(AgentObstacleMapTest, AGuessMadeTwiceIsStillAGuess) {
   EXPECT_EQ(map.occupied_cells(), 1);
 }
 
+TEST(AgentGridPathTest, TheAimPointInSightDoesNotCutTheBendsCorner) {
+  // A way round the corner of a wall ending at (5, 3): east along y = 1.2 to
+  // x = 6.5, then north. The look-ahead's point lies up the north leg; the
+  // line to it passes nearer the corner than the way does.
+  ObstacleMap map({0.0, 0.0}, {10.0, 10.0}, spec());
+  for (double x = 0.0; x <= 5.0 + 1e-9; x += 0.1) map.mark_occupied({x, 3.0});
+  std::vector<Eigen::Vector2d> path;
+  for (double x = 3.0; x <= 6.5 + 1e-9; x += 0.25) path.push_back({x, 1.2});
+  for (double y = 1.45; y <= 8.0 + 1e-9; y += 0.25) path.push_back({6.5, y});
+  size_t index = 0;
+  const Eigen::Vector2d robot{4.5, 1.2};
+  const Eigen::Vector2d far = carrot_on_path(path, robot, 4.0, &index);
+  ASSERT_GT(far.y(), 3.0);
+  index = 0;
+  const Eigen::Vector2d near = carrot_in_sight(map, path, robot, 4.0, &index);
+  EXPECT_LT((near - robot).norm(), (far - robot).norm());
+  EXPECT_GE((near - robot).norm(), 1.5) << "no nearer than half the look-ahead";
+  // In the open the two agree.
+  ObstacleMap open({0.0, 0.0}, {10.0, 10.0}, spec());
+  index = 0;
+  EXPECT_EQ(carrot_in_sight(open, path, robot, 4.0, &index), far);
+}
+
 TEST(AgentGridPathTest, AWayClosedOnlyByGuessesIsFoundAgain) {
   // A corridor whose only gap a stall guessed blocked: the controller's
   // replan forgets the guesses when they leave no way (FleetController::replan).
