@@ -748,6 +748,26 @@ void FleetController::keep_clear_of_tracks(const Observation& o, uint32_t mask, 
   if (std::abs(profile.speed_mps) < std::abs(wanted_mps)) moving_action_ = MovingAction::kWait;
 }
 
+void FleetController::escape_vetoed_turn(const Observation& o, int direction, Command& command) const {
+  // Very-Close stopped a turn on the spot: with nothing else moving the robot
+  // it would stand there for good (thesis_arena seed 6: 490 s beside a cube
+  // face 0.24 m off its side). Drive to where the turn is free, as the hull
+  // guard does (guard_escape), with Very-Close's margin.
+  const ControllerParams& p = params_;
+  if (!p.guard_escape || std::abs(command.forward_force_n) > p.mass_kg * command.linear_damping * 0.05) return;
+  // Among robots and moving obstacles waiting is the better part: they move on.
+  for (const RayReading& ray : o.rays) {
+    if (is_dynamic(ray.hit) && ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad) < p.moving_danger_m) return;
+  }
+  const std::vector<Eigen::Vector2d> points = memory_.local_points(o);
+  const double escape_m = turn_escape_m(points, p.robot_half_extent_m, p.very_close_m, direction, p.guard_turn_rad,
+                                        2.0 * p.robot_half_extent_m);
+  if (escape_m == 0.0) return;
+  command.forward_force_n =
+      speed_force_n(std::copysign(p.back_off_mps, escape_m), o.forward_speed_mps, command.linear_damping, p);
+  apply_very_close(p, o.rays, command);  // nothing close ahead when driving on
+}
+
 std::optional<Command> FleetController::avoid_robots(const Observation& o) const {
   const ControllerParams& p = params_;
   // In the open only: among walls (corridors, doors) the lanes of the way keep
@@ -861,7 +881,9 @@ Command FleetController::step(const Observation& o) {
     }
     apply_very_close(params_, unmoving, command);
   } else {
+    const double turn_n = command.turn_force_n;
     apply_very_close(params_, o.rays, command);
+    if (turn_n != 0.0 && command.turn_force_n == 0.0) escape_vetoed_turn(o, turn_n > 0.0 ? 1 : -1, command);
   }
   clamp_command(params_, command);
   command.active_rays_mask = mask;

@@ -67,6 +67,8 @@ class FleetController : public Controller {
   void track_diagonal_robot(uint32_t mask, uint32_t dynamic);
   Command pass_diagonal_robot(const Observation& observation, uint32_t mask) const;
   bool dynamic_ahead(const Observation& observation) const;
+  // A turn on the spot Very-Close vetoed: drive forward or back to where it is free.
+  void escape_vetoed_turn(const Observation& observation, int direction, Command& command) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);
   MovingAction assess_moving(const Observation& observation) const;

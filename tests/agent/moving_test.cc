@@ -209,6 +209,31 @@ TEST(AgentHullGuardTest, WithGuardEscapeABlockedTurnOnTheSpotDrivesOnInsteadOfBa
   EXPECT_LT(backed.forward_force_n, 0.0) << "guard_escape=0: back off, as before";
 }
 
+TEST(AgentHullGuardTest, ATurnVeryCloseVetoesDrivesOnToWhereItIsFree) {
+  // A cube face 0.2 m off the left side, the goal behind on the left: the turn
+  // on the spot towards it swings the hull into the face, and Very-Close
+  // vetoes it (thesis_arena seed 6 stood so for 490 s). With guard_escape the
+  // robot drives on along the face until the turn is free.
+  const auto command_beside_face = [](bool guard_escape) {
+    ControllerParams params;  // on a way: the face is off the way, and only Very-Close minds it
+    params.guard_margin_m = 0.05;  // the hull guard lets the turn pass: Very-Close stops it
+    params.guard_escape = guard_escape;
+    FleetController dut(params);
+    Observation o = clear_observation();
+    hit(o, kLeft, 1.2, HitKind::kStatic);
+    o.goal_x_m = -20.0;
+    o.goal_y_m = 8.0;
+    return dut.step(o);
+  };
+  const Command escaped = command_beside_face(true);
+  EXPECT_EQ(escaped.turn_force_n, 0.0);
+  EXPECT_GT(escaped.forward_force_n, 0.0);
+  const Command stood = command_beside_face(false);
+  EXPECT_EQ(stood.behavior, Behavior::kVeryClose);
+  EXPECT_EQ(stood.turn_force_n, 0.0);
+  EXPECT_LE(stood.forward_force_n, 1e-9) << "guard_escape=0: nothing moves it";
+}
+
 TEST(AgentHullGuardTest, MemoryForgetsOldHitsAndMovesWithTheRobot) {
   StaticHitMemory dut(3);
   Observation o = clear_observation();
