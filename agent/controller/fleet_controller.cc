@@ -463,7 +463,7 @@ Eigen::Vector2d FleetController::way_point_ahead(const Eigen::Vector2d& position
   // brakes for its aim, and the way goes on beyond it.
   const Eigen::Vector2d near = carrot_in_sight(*map_, path_, position_m, params_.plan_lookahead_m, &path_index_);
   const Eigen::Vector2d towards = near - position_m;
-  if (towards.norm() < 1e-6) return far;
+  if (near == far || towards.norm() < 1e-6) return far;
   return position_m + towards.normalized() * (far - position_m).norm();
 }
 
