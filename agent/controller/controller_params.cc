@@ -128,7 +128,7 @@ const std::vector<Spec>& specs() {
       num("guard_turn_rad", &P::guard_turn_rad, B::kPositive, "rad",
           "fleet: how far ahead the hull guard checks a turn"),
       flag("guard_escape", &P::guard_escape,
-           "fleet: a turn on the spot the hull guard blocks drives forward or back, whichever frees it sooner (0: always back)"),
+           "fleet: a turn on the spot the hull guard blocks or Very-Close vetoes drives forward or back, whichever frees it sooner (0: the guard backs off, Very-Close stands)"),
       flag("moving_avoid", &P::moving_avoid,
            "fleet: moving obstacles are yielded to, backed off from and their lane cleared, "
            "using the change of range between ticks"),

@@ -74,7 +74,7 @@ struct ControllerParams {
   double guard_memory_s{2.0};        // static hit points are remembered this long
   double guard_margin_m{0.2};        // no turn or push that brings the hull this near one
   double guard_turn_rad{0.3};        // how far ahead a turn is checked
-  bool guard_escape{true};           // a blocked turn on the spot drives forward or back, whichever frees it sooner
+  bool guard_escape{true};           // a turn on the spot the hull guard or Very-Close stops drives forward or back, whichever frees it sooner
   bool moving_avoid{true};           // moving obstacles: yield, back off, clear their lane
   double approach_eps_mps{0.15};     // an obstacle's own radial speed above this approaches
   double yield_time_s{5.0};          // wait while an obstacle ahead reaches the path this soon
