@@ -757,7 +757,8 @@ void FleetController::escape_vetoed_turn(const Observation& o, int direction, Co
   if (!p.guard_escape || std::abs(command.forward_force_n) > p.mass_kg * command.linear_damping * 0.05) return;
   // Among robots and moving obstacles waiting is the better part: they move on.
   for (const RayReading& ray : o.rays) {
-    if (is_dynamic(ray.hit) && ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad) < p.moving_danger_m) return;
+    const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
+    if (is_dynamic(ray.hit) && clearance_m < p.moving_danger_m) return;
   }
   const std::vector<Eigen::Vector2d> points = memory_.local_points(o);
   const double escape_m = turn_escape_m(points, p.robot_half_extent_m, p.very_close_m, direction, p.guard_turn_rad,

@@ -34,9 +34,10 @@ Eigen::Vector2d carrot_on_path(const std::vector<Eigen::Vector2d>& path, const E
 // carrot_on_path's point, or nearer along the path when the straight line from
 // position_m to it cuts a corner: the farthest point of the path up to it whose
 // line passes no nearer to what the map holds than the path itself does there
-// (blocked, close, or neither: ObstacleMap's radii), or than the robot is now.
-// Pure pursuit aims across the inside of a bend; a square robot's corner then
-// meets the obstacle the way turns round.
+// (blocked, close, or neither: ObstacleMap's radii), or than the robot is now;
+// none nearer than half of lookahead_m along the path. Pure pursuit aims
+// across the inside of a bend; a square robot's corner then meets the
+// obstacle the way turns round.
 Eigen::Vector2d carrot_in_sight(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path,
                                 const Eigen::Vector2d& position_m, double lookahead_m, size_t* from_index);
 

@@ -132,12 +132,15 @@ bool apply_turn_guard(const ControllerParams& p, const std::vector<Eigen::Vector
     command.turn_force_n = yaw_rate_turn_force_n(0.0, yaw_rate_radps, p);
     changed = true;
     // A turn on the spot that a corner blocks would leave the robot standing
-    // forever: back away from the corner first, unless something is behind.
+    // forever: drive to where the turn is free (backing frees it only from
+    // what lies ahead), or else back away, unless something is behind.
     const double hold_n = p.mass_kg * command.linear_damping * 0.05;
-    const double escape_m = command.forward_force_n <= hold_n && p.guard_escape
-                                ? turn_escape_m(points, p.robot_half_extent_m, p.guard_margin_m, direction != 0 ? direction : spinning,
-                                                p.guard_turn_rad, 2.0 * p.robot_half_extent_m)
-                                : 0.0;
+    const int turning = direction != 0 ? direction : spinning;
+    const double escape_m =
+        command.forward_force_n <= hold_n && p.guard_escape
+            ? turn_escape_m(points, p.robot_half_extent_m, p.guard_margin_m, turning, p.guard_turn_rad,
+                            2.0 * p.robot_half_extent_m)
+            : 0.0;
     if (escape_m != 0.0) {
       command.forward_force_n =
           speed_force_n(std::copysign(p.back_off_mps, escape_m), forward_speed_mps, command.linear_damping, p);

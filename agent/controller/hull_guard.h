@@ -59,9 +59,10 @@ double turn_escape_m(const std::vector<Eigen::Vector2d>& points, double half_ext
                      int direction, double look_ahead_rad, double max_m);
 
 // Stops a turn or a forward push that the points block: the yaw rate is
-// braked to zero (and a blocked turn on the spot drives to where it is free:
-// turn_escape_m with guard_escape, else back, when nothing is remembered behind) and the forward push becomes a back-off. Returns true when
-// it changed the command.
+// braked to zero (a blocked turn on the spot drives to where it is free,
+// turn_escape_m, with guard_escape; without it, or when neither way frees it,
+// it backs off unless something is remembered behind) and the forward push
+// becomes a back-off. Returns true when it changed the command.
 bool apply_hull_guard(const ControllerParams& params, const std::vector<Eigen::Vector2d>& points,
                       double yaw_rate_radps, double forward_speed_mps, Command& command);
 
