@@ -461,7 +461,7 @@ Eigen::Vector2d FleetController::way_point_ahead(const Eigen::Vector2d& position
   if (!params_.plan_in_sight) return far;
   // Towards the point in sight, as far off as the look-ahead's: goal seeking
   // brakes for its aim, and the way goes on beyond it.
-  const Eigen::Vector2d near = carrot_in_sight(*map_, path_, position_m, params_.plan_lookahead_m, &path_index_);
+  const Eigen::Vector2d near = carrot_in_sight(*map_, path_, position_m, far, params_.plan_lookahead_m, path_index_);
   const Eigen::Vector2d towards = near - position_m;
   if (near == far || towards.norm() < 1e-6) return far;
   return position_m + towards.normalized() * (far - position_m).norm();
@@ -760,13 +760,9 @@ void FleetController::escape_vetoed_turn(const Observation& o, int direction, Co
     const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
     if (is_dynamic(ray.hit) && clearance_m < p.moving_danger_m) return;
   }
-  const std::vector<Eigen::Vector2d> points = memory_.local_points(o);
-  const double escape_m = turn_escape_m(points, p.robot_half_extent_m, p.very_close_m, direction, p.guard_turn_rad,
-                                        2.0 * p.robot_half_extent_m);
-  if (escape_m == 0.0) return;
-  command.forward_force_n =
-      speed_force_n(std::copysign(p.back_off_mps, escape_m), o.forward_speed_mps, command.linear_damping, p);
-  apply_very_close(p, o.rays, command);  // nothing close ahead when driving on
+  if (drive_to_free_turn(p, memory_.local_points(o), p.very_close_m, direction, o.forward_speed_mps, command)) {
+    apply_very_close(p, o.rays, command);  // nothing close ahead when driving on
+  }
 }
 
 std::optional<Command> FleetController::avoid_robots(const Observation& o) const {

@@ -203,37 +203,54 @@ int segment_level(const ObstacleMap& map, const Eigen::Vector2d& from_m, const E
   return level;
 }
 
-}  // namespace
-
-Eigen::Vector2d carrot_in_sight(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path,
-                                const Eigen::Vector2d& position_m, double lookahead_m, size_t* from_index) {
-  const Eigen::Vector2d far = carrot_on_path(path, position_m, lookahead_m, from_index);
-  if (path.size() < 2) return far;
-  // The path from its nearest point to the carrot, sampled every half cell,
-  // with the highest level met so far at each sample.
+// Visits the path every half cell from path index `from` on, up to lookahead_m
+// along it, with the highest clearance_level met so far (from start_level on).
+template <typename Visit>
+void sample_path(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path, size_t from, double lookahead_m,
+                 int start_level, Visit visit) {
   const double step_m = 0.5 * map.cell_m();
-  std::vector<Eigen::Vector2d> samples;
-  std::vector<int> allowed;
-  int level = clearance_level(map, position_m);
+  int level = start_level;
   double left_m = lookahead_m;
-  for (size_t i = *from_index + 1; i < path.size() && left_m > 0.0; ++i) {
+  for (size_t i = from + 1; i < path.size() && left_m > 0.0; ++i) {
     const Eigen::Vector2d a = path[i - 1];
     const double length_m = (path[i] - a).norm();
     const double span_m = std::min(length_m, left_m);
     for (double d = step_m; d <= span_m + 1e-9; d += step_m) {
       const Eigen::Vector2d point = a + (path[i] - a) * (d / std::max(length_m, 1e-9));
       level = std::max(level, clearance_level(map, point));
-      samples.push_back(point);
-      allowed.push_back(level);
+      visit(point, level);
     }
     left_m -= length_m;
   }
-  if (samples.empty()) return far;
-  // The far carrot itself first (it may lie between samples), then nearer
-  // ones, but none nearer than half the look-ahead: the heading to so near a
-  // point swings with every step.
-  if (segment_level(map, position_m, far) <= allowed.back()) return far;
-  const size_t nearest = std::min(samples.size() - 1, static_cast<size_t>(0.5 * lookahead_m / step_m));
+}
+
+}  // namespace
+
+Eigen::Vector2d carrot_in_sight(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path,
+                                const Eigen::Vector2d& position_m, const Eigen::Vector2d& far_m, double lookahead_m,
+                                size_t from_index) {
+  if (path.size() < 2) return far_m;
+  const int start_level = clearance_level(map, position_m);
+  // The far point first (it may lie between samples), against the highest
+  // level the path meets up to it: in the open nothing more is needed.
+  size_t count = 0;
+  int path_level = start_level;
+  sample_path(map, path, from_index, lookahead_m, start_level, [&](const Eigen::Vector2d&, int level) {
+    ++count;
+    path_level = level;
+  });
+  if (count == 0 || segment_level(map, position_m, far_m) <= path_level) return far_m;
+  // Then nearer samples, but none nearer than half the look-ahead: the
+  // heading to so near a point swings with every step.
+  std::vector<Eigen::Vector2d> samples;
+  std::vector<int> allowed;
+  samples.reserve(count);
+  allowed.reserve(count);
+  sample_path(map, path, from_index, lookahead_m, start_level, [&](const Eigen::Vector2d& point, int level) {
+    samples.push_back(point);
+    allowed.push_back(level);
+  });
+  const size_t nearest = std::min(samples.size() - 1, static_cast<size_t>(0.5 * lookahead_m / (0.5 * map.cell_m())));
   for (size_t k = samples.size(); k-- > nearest + 1;) {
     if (segment_level(map, position_m, samples[k]) <= allowed[k]) return samples[k];
   }

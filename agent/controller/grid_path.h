@@ -31,15 +31,16 @@ std::vector<Eigen::Vector2d> plan_path(const ObstacleMap& map, const PathQuery& 
 Eigen::Vector2d carrot_on_path(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& position_m,
                                double lookahead_m, size_t* from_index);
 
-// carrot_on_path's point, or nearer along the path when the straight line from
-// position_m to it cuts a corner: the farthest point of the path up to it whose
+// far_m (carrot_on_path's point, which set from_index), or nearer along the
+// path when the straight line from position_m to it cuts a corner: the farthest point of the path up to it whose
 // line passes no nearer to what the map holds than the path itself does there
 // (blocked, close, or neither: ObstacleMap's radii), or than the robot is now;
 // none nearer than half of lookahead_m along the path. Pure pursuit aims
 // across the inside of a bend; a square robot's corner then meets the
 // obstacle the way turns round.
 Eigen::Vector2d carrot_in_sight(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path,
-                                const Eigen::Vector2d& position_m, double lookahead_m, size_t* from_index);
+                                const Eigen::Vector2d& position_m, const Eigen::Vector2d& far_m, double lookahead_m,
+                                size_t from_index);
 
 // True when a cell of the path within reach_m ahead of path index `from` is blocked on the map.
 bool path_blocked_ahead(const ObstacleMap& map, const std::vector<Eigen::Vector2d>& path, size_t from, double reach_m);

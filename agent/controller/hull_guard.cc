@@ -105,6 +105,16 @@ double turn_escape_m(const std::vector<Eigen::Vector2d>& points, double half_m, 
   return 0.0;
 }
 
+bool drive_to_free_turn(const ControllerParams& p, const std::vector<Eigen::Vector2d>& points, double margin_m,
+                        int direction, double forward_speed_mps, Command& command) {
+  const double escape_m = turn_escape_m(points, p.robot_half_extent_m, margin_m, direction, p.guard_turn_rad,
+                                        2.0 * p.robot_half_extent_m);
+  if (escape_m == 0.0) return false;
+  command.forward_force_n =
+      speed_force_n(std::copysign(p.back_off_mps, escape_m), forward_speed_mps, command.linear_damping, p);
+  return true;
+}
+
 bool apply_hull_guard(const ControllerParams& p, const std::vector<Eigen::Vector2d>& points,
                       double yaw_rate_radps, double forward_speed_mps, Command& command) {
   bool changed = apply_turn_guard(p, points, yaw_rate_radps, forward_speed_mps, command);
@@ -134,18 +144,12 @@ bool apply_turn_guard(const ControllerParams& p, const std::vector<Eigen::Vector
     // A turn on the spot that a corner blocks would leave the robot standing
     // forever: drive to where the turn is free (backing frees it only from
     // what lies ahead), or else back away, unless something is behind.
-    const double hold_n = p.mass_kg * command.linear_damping * 0.05;
+    const bool on_the_spot = command.forward_force_n <= p.mass_kg * command.linear_damping * 0.05;
     const int turning = direction != 0 ? direction : spinning;
-    const double escape_m =
-        command.forward_force_n <= hold_n && p.guard_escape
-            ? turn_escape_m(points, p.robot_half_extent_m, p.guard_margin_m, turning, p.guard_turn_rad,
-                            2.0 * p.robot_half_extent_m)
-            : 0.0;
-    if (escape_m != 0.0) {
-      command.forward_force_n =
-          speed_force_n(std::copysign(p.back_off_mps, escape_m), forward_speed_mps, command.linear_damping, p);
-    } else if (command.forward_force_n <= hold_n &&
-               !backward_blocked(points, p.robot_half_extent_m, p.guard_margin_m)) {
+    if (on_the_spot && p.guard_escape &&
+        drive_to_free_turn(p, points, p.guard_margin_m, turning, forward_speed_mps, command)) {
+      // driving on or back, towards where the turn is free
+    } else if (on_the_spot && !backward_blocked(points, p.robot_half_extent_m, p.guard_margin_m)) {
       command.forward_force_n =
           speed_force_n(-p.back_off_mps, forward_speed_mps, command.linear_damping, p);
     }

@@ -58,6 +58,13 @@ bool turn_blocked(const std::vector<Eigen::Vector2d>& points, double half_extent
 double turn_escape_m(const std::vector<Eigen::Vector2d>& points, double half_extent_m, double margin_m,
                      int direction, double look_ahead_rad, double max_m);
 
+// Sets the command's forward force to drive straight at back_off_mps towards
+// where a turn in `direction` is free of the points (turn_escape_m with
+// margin_m, up to the robot's length); false, the command unchanged, when
+// neither way frees it. The hull guard and the fleet's Very-Close escape use it.
+bool drive_to_free_turn(const ControllerParams& params, const std::vector<Eigen::Vector2d>& points, double margin_m,
+                        int direction, double forward_speed_mps, Command& command);
+
 // Stops a turn or a forward push that the points block: the yaw rate is
 // braked to zero (a blocked turn on the spot drives to where it is free,
 // turn_escape_m, with guard_escape; without it, or when neither way frees it,

@@ -69,6 +69,16 @@ TEST_F(AgentFleetControllerTest, CloseRobotAheadBacksOffToTheRight) {
 // Two robots side by side, each on the other's side ray, with goals off to
 // one side: Follow-Wall drove both straight on together (circle_32: 160 s away
 // from both goals). After side_pass_after_s the one that can turn away does.
+// Steps `o` for after_s, expecting `held` on every tick but the last, then
+// five ticks more; returns the last command.
+Command hold_then_step(FleetController& dut, const Observation& o, double after_s, double dt_s, Behavior held) {
+  const int ticks = static_cast<int>(after_s / dt_s);
+  for (int i = 0; i < ticks - 1; ++i) EXPECT_EQ(dut.step(o).behavior, held) << i;
+  Command c;
+  for (int i = 0; i < 5; ++i) c = dut.step(o);
+  return c;
+}
+
 Observation beside_robot(int side_ray, double goal_y_m) {
   Observation o = clear_observation();
   o.forward_speed_mps = 0.6;
@@ -80,10 +90,7 @@ Observation beside_robot(int side_ray, double goal_y_m) {
 
 TEST_F(AgentFleetControllerTest, ARobotOnlyBesideIsFollowedAsAWallForAWhileThenPassedTurningAway) {
   const Observation o = beside_robot(kRight, 20.0);  // robot right, goal left
-  const int ticks = static_cast<int>(params_.side_pass_after_s / params_.control_dt_s);
-  for (int i = 0; i < ticks - 1; ++i) EXPECT_EQ(dut_.step(o).behavior, Behavior::kFollowWall) << i;
-  Command c;
-  for (int i = 0; i < 5; ++i) c = dut_.step(o);
+  const Command c = hold_then_step(dut_, o, params_.side_pass_after_s, params_.control_dt_s, Behavior::kFollowWall);
   EXPECT_EQ(c.behavior, Behavior::kForwardMove);
   EXPECT_GT(c.turn_force_n, 0.0) << "turns left, away from the robot, towards the goal";
 }
@@ -124,10 +131,7 @@ Observation robot_on(std::initializer_list<int> rays, double range_m) {
 
 TEST_F(AgentFleetControllerTest, ARobotHeldOffOneFrontCornerIsPassedTurningAwayFromIt) {
   const Observation o = robot_on({kFrontRightShort, kFrontRightLong}, 2.0);
-  const int ticks = static_cast<int>(params_.diagonal_pass_after_s / params_.control_dt_s);
-  for (int i = 0; i < ticks - 1; ++i) EXPECT_EQ(dut_.step(o).behavior, Behavior::kBackwardMove) << i;
-  Command c;
-  for (int i = 0; i < 5; ++i) c = dut_.step(o);
+  Command c = hold_then_step(dut_, o, params_.diagonal_pass_after_s, params_.control_dt_s, Behavior::kBackwardMove);
   EXPECT_EQ(c.behavior, Behavior::kForwardMove);
   EXPECT_GT(c.turn_force_n, 0.0) << "turns left, away from the robot on the right";
   EXPECT_GE(c.forward_force_n, 0.0) << "on the spot, not backing into what is behind";

@@ -232,14 +232,12 @@ TEST(AgentGridPathTest, TheAimPointInSightDoesNotCutTheBendsCorner) {
   const Eigen::Vector2d robot{4.5, 1.2};
   const Eigen::Vector2d far = carrot_on_path(path, robot, 4.0, &index);
   ASSERT_GT(far.y(), 3.0);
-  index = 0;
-  const Eigen::Vector2d near = carrot_in_sight(map, path, robot, 4.0, &index);
+  const Eigen::Vector2d near = carrot_in_sight(map, path, robot, far, 4.0, index);
   EXPECT_LT((near - robot).norm(), (far - robot).norm());
   EXPECT_GE((near - robot).norm(), 1.5) << "no nearer than half the look-ahead";
   // In the open the two agree.
   ObstacleMap open({0.0, 0.0}, {10.0, 10.0}, spec());
-  index = 0;
-  EXPECT_EQ(carrot_in_sight(open, path, robot, 4.0, &index), far);
+  EXPECT_EQ(carrot_in_sight(open, path, robot, far, 4.0, index), far);
 }
 
 TEST(AgentGridPathTest, AWayClosedOnlyByGuessesIsFoundAgain) {
