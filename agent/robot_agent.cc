@@ -60,6 +60,8 @@ void RobotAgent::welcome(const fleet::run_control_t& msg) {
   ControllerParams params;
   const std::string name = controller_override_.value_or(msg.controller.empty() ? kDefaultController : msg.controller);
   apply_physics(msg.physics, params);
+  // Robots that meet draw from streams of their own (the fleet's knot breaker).
+  params.knot_seed = robot_id_;
   for (size_t i = 0; i < msg.param_names.size(); ++i) set_param(params, msg.param_names[i], msg.param_values[i]);
   for (const auto& [key, value] : params_override_) set_param(params, key, value);
   controller_ = make_(name, params);

@@ -38,7 +38,7 @@ class Bug2Controller : public Controller {
   double mline_offset_m(const Eigen::Vector2d& position) const;
 
   ControllerParams params_;
-  StaticHitMemory memory_;
+  HitMemory memory_;
   bool started_{false};
   Eigen::Vector2d start_m_{Eigen::Vector2d::Zero()};
   Eigen::Vector2d goal_m_{Eigen::Vector2d::Zero()};

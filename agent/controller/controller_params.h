@@ -113,6 +113,10 @@ struct ControllerParams {
   double side_pass_after_s{3.0};     // ... instead of Table 3.1's Follow-Wall along them
   bool diagonal_pass{true};          // a robot held on one short diagonal this long: turn away and pass it ...
   double diagonal_pass_after_s{2.0}; // ... instead of Backward Move and goal seeking taking turns at its threshold
+  bool knot_break{true};             // stalled among robots: draw to stand aside or to go on at single thresholds ...
+  double knot_go_s{8.0};             // ... how long a robot that drew "go" counts robots at the thesis' single thresholds
+  double knot_yield_s{4.0};          // ... a robot that drew "yield" stands 0.5-1.5 times this long
+  double knot_seed{0.0};             // ... the draws' stream; fleet-agent sets the robot id unless it is given
   bool edge_past{false};             // on a way, a corner on one short diagonal: edge past it, no Backward Move
   bool map_turn_guard{false};        // on a way, turns on the spot are checked against the map's hits
   double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map

@@ -70,7 +70,7 @@ class DwaController : public Controller {
   Command realize(const Observation& o, double v_mps, double w_radps) const;
 
   ControllerParams params_;
-  StaticHitMemory memory_;
+  HitMemory memory_;
   DwaArc last_arc_;
   double best_distance_m_{-1.0};
   int64_t ticks_without_progress_{0};

@@ -26,6 +26,9 @@ constexpr double kDegToRad = kPi / 180.0;
 // that side's rays may see no robot before the count starts again.
 constexpr double kDiagonalPassTurnRadps = 0.5;
 constexpr double kDiagonalForget_s = 1.0;
+// knot_break: a robot that goes on past others keeps its hull this long clear
+// of where the rays last saw them (they stand or move slowly in a knot).
+constexpr double kKnotRobotMemory_s = 1.0;
 
 // Range of a ray, or its full reach when it saw nothing.
 double seen_m(const RayReading& ray) {
@@ -43,14 +46,32 @@ uint32_t side_rays(int side) {
                   : bit(kFrontLeftShort) | bit(kFrontLeftLong) | bit(kLeft);
 }
 
+// The same parameters with robots and moving hits at the static thresholds.
+ControllerParams single_dynamic(ControllerParams params) {
+  params.dynamic_factor = 1.0;
+  return params;
+}
+
 }  // namespace
+
+double knot_draw(double seed, int64_t n) {
+  // splitmix64 of the pair: cheap, and no state to carry between draws.
+  uint64_t z = static_cast<uint64_t>(seed) * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(n) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+}
 
 FleetController::FleetController(const ControllerParams& params)
     : params_(params),
       thresholds_(compute_thresholds(params)),
+      single_thresholds_(compute_thresholds(single_dynamic(params))),
       tracker_(params.control_dt_s, 0.3, 6.0),
       memory_(std::max<int64_t>(
-          1, static_cast<int64_t>(std::lround(params.guard_memory_s / params.control_dt_s)))) {}
+          1, static_cast<int64_t>(std::lround(params.guard_memory_s / params.control_dt_s)))),
+      robot_memory_(std::max<int64_t>(1, static_cast<int64_t>(std::lround(kKnotRobotMemory_s / params.control_dt_s))),
+                    HitKind::kRobot) {}
 
 MovingAction FleetController::assess_moving(const Observation& o) const {
   const ControllerParams& p = params_;
@@ -151,6 +172,15 @@ std::optional<Command> FleetController::respond_to_moving(const Observation& o, 
       command.forward_force_n = speed_force_n(p.v_max_mps, o.forward_speed_mps, p.damping_goal, p);
       break;
   }
+  return command;
+}
+
+Command stand_still(const ControllerParams& p, const Observation& o) {
+  Command command;
+  command.behavior = Behavior::kStop;
+  command.linear_damping = p.damping_avoid;
+  command.forward_force_n = speed_force_n(0.0, o.forward_speed_mps, p.damping_avoid, p);
+  command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
   return command;
 }
 
@@ -519,6 +549,19 @@ Eigen::Vector2d FleetController::lane_shift(const Eigen::Vector2d& carrot_m, con
   return carrot_m + shift_m * right;
 }
 
+void FleetController::draw_knot_role() {
+  // Robots that hold each other up all apply the same rules, and the same
+  // rules meet the same way again (nose to nose at the doubled threshold, each
+  // backing off and driving on in turn, for minutes). A draw of each robot's
+  // own stream makes them differ: one stands, the other goes on with robots at
+  // the thesis' single thresholds (Very-Close and the hull guard still act).
+  const ControllerParams& p = params_;
+  const bool go = knot_draw(p.knot_seed, knot_draws_++) >= 0.5;
+  const double hold_s = go ? p.knot_go_s : p.knot_yield_s * (0.5 + knot_draw(p.knot_seed, knot_draws_++));
+  knot_role_ = go ? KnotRole::kGo : KnotRole::kYield;
+  knot_ticks_left_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(hold_s / p.control_dt_s)));
+}
+
 bool FleetController::update_way(const Observation& o) {
   const ControllerParams& p = params_;
   const Eigen::Vector2d position(o.x_m, o.y_m);
@@ -557,18 +600,21 @@ bool FleetController::update_way(const Observation& o) {
       way_stall_ticks_ = 0;
     }
     way_best_remaining_m_ = remaining_m;
-  } else if (moving_action_ == MovingAction::kNone &&
+  } else if (moving_action_ == MovingAction::kNone && knot_role_ != KnotRole::kYield &&
              ++way_stall_ticks_ * p.control_dt_s > p.plan_stuck_s) {
     // Held up with no static hit near enough to explain it, or held up again
     // after a new way: something lies between the rays, just ahead (a corner
     // the front ray and a diagonal both miss). A hit the rays see is on the map.
     bool seen_near = false;
     bool traffic = false;  // held up by robots or moving obstacles: they will move, the map stays
+    bool robots = false;
     for (const RayReading& ray : o.rays) {
       const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
       seen_near = seen_near || (ray.hit != HitKind::kNone && clearance_m < p.plan_emergency_m + 0.5);
       traffic = traffic || (is_dynamic(ray.hit) && clearance_m < 2.0 * p.plan_lookahead_m);
+      robots = robots || (ray.hit == HitKind::kRobot && clearance_m < 2.0 * p.plan_lookahead_m);
     }
+    if (robots && p.knot_break) draw_knot_role();
     if (++stalls_ >= 2) seen_near = false;
     if (traffic) seen_near = true;
     const double c = std::cos(o.yaw_rad);
@@ -799,9 +845,12 @@ Command FleetController::step(const Observation& o) {
   const bool tracked = params_.moving_avoid && params_.track_moving && tracks_seen_;
   tracker_.update(o);
   memory_.update(o);
+  robot_memory_.update(o);
+  if (knot_ticks_left_ > 0 && --knot_ticks_left_ == 0) knot_role_ = KnotRole::kNone;
+  const Thresholds& thresholds = knot_role_ == KnotRole::kGo ? single_thresholds_ : thresholds_;
   // Static hits behind the goal do not count: the goal may touch a face.
-  const RayMasks rays{active_mask(thresholds_, o.rays) & ~behind_goal_mask(o, params_.goal_behind_margin_m),
-                      dynamic_mask(thresholds_, o.rays)};
+  const RayMasks rays{active_mask(thresholds, o.rays) & ~behind_goal_mask(o, params_.goal_behind_margin_m),
+                      dynamic_mask(thresholds, o.rays)};
   uint32_t mask = rays.active;
   uint32_t dynamic = rays.dynamic;
   if (params_.moving_avoid) {
@@ -847,6 +896,8 @@ Command FleetController::step(const Observation& o) {
     if (!yielded && params_.neighbour_orca) yielded = avoid_robots(aim);
     if (yielded) {
       command = *yielded;
+    } else if (knot_role_ == KnotRole::kYield && on_way_) {
+      command = stand_still(params_, o);
     } else if (const std::optional<Command> arc = on_way_ ? follow_way(o, aim, rays, dynamic) : std::nullopt) {
       command = *arc;
       arc_chosen = params_.way_arcs;
@@ -855,9 +906,18 @@ Command FleetController::step(const Observation& o) {
           mode_ == FleetMode::kFollow && !dynamic_close ? follow_wall(o) : seek(o, mask, dynamic);
     }
   }
+  if (knot_role_ == KnotRole::kGo && command.behavior == Behavior::kBackwardMove) {
+    // Backing off a robot it goes on past, a turn swings the corners into it.
+    command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, params_);
+  }
   // An arc has checked the whole footprint against every known hit already.
   if (!arc_chosen) {
-    apply_hull_guard(params_, memory_.local_points(o), o.yaw_rate_radps, o.forward_speed_mps, command);
+    std::vector<Eigen::Vector2d> guarded = memory_.local_points(o);
+    if (knot_role_ == KnotRole::kGo) {
+      const std::vector<Eigen::Vector2d> robots = robot_memory_.local_points(o);
+      guarded.insert(guarded.end(), robots.begin(), robots.end());
+    }
+    apply_hull_guard(params_, guarded, o.yaw_rate_radps, o.forward_speed_mps, command);
     if (on_way_ && params_.map_turn_guard && std::abs(o.forward_speed_mps) < params_.back_off_mps) {
       // Turning on the spot, the corners sweep where no ray looks now: check
       // such turns against every hit the map holds.

@@ -40,6 +40,12 @@ enum class FleetMode { kSeek, kFollow };
 // What the moving-obstacle layer decided this tick.
 enum class MovingAction { kNone, kWait, kBackOff, kClearLane };
 
+// The knot breaker's draw for a robot stalled among robots (knot_break).
+enum class KnotRole { kNone, kYield, kGo };
+
+// The n-th draw of stream `seed`, uniform in [0, 1): the same for the same pair.
+double knot_draw(double seed, int64_t n);
+
 class FleetController : public Controller {
  public:
   explicit FleetController(const ControllerParams& params);
@@ -51,6 +57,7 @@ class FleetController : public Controller {
   int follow_side() const { return follow_side_; }  // +1: wall on the left, -1: on the right
   MovingAction moving_action() const { return moving_action_; }
   bool on_way() const { return on_way_; }
+  KnotRole knot_role() const { return knot_role_; }
   const std::vector<Eigen::Vector2d>& way() const { return path_; }
   const ObstacleMap* map() const { return map_.get(); }
 
@@ -71,6 +78,8 @@ class FleetController : public Controller {
   void escape_vetoed_turn(const Observation& observation, int direction, Command& command) const;
   bool goal_way_clear(const Observation& observation, uint32_t mask) const;
   void reset_progress(double distance_m);
+  // Stalled among robots: draw to yield (stand) or to go (robots at single thresholds).
+  void draw_knot_role();
   MovingAction assess_moving(const Observation& observation) const;
   std::optional<Command> respond_to_moving(const Observation& observation, uint32_t mask);
   // With tracked moving bodies: the command's speed changed to the first of a
@@ -99,6 +108,7 @@ class FleetController : public Controller {
 
   ControllerParams params_;
   Thresholds thresholds_;
+  Thresholds single_thresholds_;  // robots and moving hits at the static thresholds (knot role kGo)
   FleetMode mode_{FleetMode::kSeek};
   double best_distance_m_{-1.0};  // best goal distance since the last reset; < 0: none yet
   int64_t ticks_without_progress_{0};
@@ -113,7 +123,8 @@ class FleetController : public Controller {
   int64_t diagonal_ticks_{0};    // ticks it was on that short diagonal
   int64_t diagonal_gap_ticks_{0};  // ticks since a robot was last on that side's rays
   RangeRateTracker tracker_;
-  StaticHitMemory memory_;
+  HitMemory memory_;
+  HitMemory robot_memory_;  // the last second's robot hits: the hull guard's too while the knot role is kGo
   MovingAction moving_action_{MovingAction::kNone};
   int64_t clear_ticks_left_{0};  // keep leaving a lane this many more ticks
   int64_t wait_hold_left_{0};    // keep waiting this many more ticks
@@ -133,10 +144,16 @@ class FleetController : public Controller {
   int64_t way_stall_ticks_{0};
   int stalls_{0};                // stalls without progress in between
   int64_t lane_ticks_left_{0};   // keep right of the way this many more ticks
+  KnotRole knot_role_{KnotRole::kNone};
+  int64_t knot_ticks_left_{0};   // the knot role lasts this many more ticks
+  int64_t knot_draws_{0};        // draws made: the index of the next in the stream
   Observation guided_;
   std::vector<Eigen::Vector2d> map_points_;  // scratch: the map's hits near the robot
   std::vector<Eigen::Vector2d> arc_points_;  // scratch: obstacle points in the robot frame
 };
+
+// Brake to a stand, heading held.
+Command stand_still(const ControllerParams& params, const Observation& observation);
 
 // Fleet goal seeking: on-the-spot turn outside drive_cone_deg, else steer
 // while driving; speed limited so it can brake at a_s before the goal.

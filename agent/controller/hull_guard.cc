@@ -9,14 +9,14 @@
 
 namespace fleet::agent {
 
-StaticHitMemory::StaticHitMemory(int64_t keep_ticks) : keep_ticks_(keep_ticks) {
-  if (keep_ticks < 1) throw std::invalid_argument("static hit memory needs keep_ticks >= 1");
+HitMemory::HitMemory(int64_t keep_ticks, HitKind kind) : keep_ticks_(keep_ticks), kind_(kind) {
+  if (keep_ticks < 1) throw std::invalid_argument("hit memory needs keep_ticks >= 1");
 }
 
-void StaticHitMemory::update(const Observation& o) {
+void HitMemory::update(const Observation& o) {
   ++tick_;
   for (const RayReading& ray : o.rays) {
-    if (ray.hit != HitKind::kStatic) continue;
+    if (ray.hit != kind_) continue;
     const double a = o.yaw_rad + ray.angle_rad;
     points_.push_back(
         {Eigen::Vector2d(o.x_m + ray.range_m * std::cos(a), o.y_m + ray.range_m * std::sin(a)),
@@ -25,7 +25,7 @@ void StaticHitMemory::update(const Observation& o) {
   while (!points_.empty() && points_.front().tick <= tick_ - keep_ticks_) points_.pop_front();
 }
 
-std::vector<Eigen::Vector2d> StaticHitMemory::local_points(const Observation& o) const {
+std::vector<Eigen::Vector2d> HitMemory::local_points(const Observation& o) const {
   const Eigen::Matrix2d to_robot = Eigen::Rotation2Dd(o.yaw_rad).toRotationMatrix().transpose();
   const Eigen::Vector2d origin(o.x_m, o.y_m);
   std::vector<Eigen::Vector2d> local;

@@ -1,5 +1,5 @@
-// A short memory of where the rays hit static things, and a guard that keeps
-// the square hull from being turned or pushed into them. Seven rays leave
+// A short memory of where the rays hit static things (or robots), and a guard
+// that keeps the square hull from being turned or pushed into them. Seven rays leave
 // blind sectors of 45 deg: a cube's corner between the front ray and a
 // diagonal is invisible now but was seen a moment ago by a sweeping ray.
 #pragma once
@@ -14,12 +14,13 @@
 
 namespace fleet::agent {
 
-class StaticHitMemory {
+class HitMemory {
  public:
-  // Keeps the hit points of the last keep_ticks observations (>= 1).
-  explicit StaticHitMemory(int64_t keep_ticks);
+  // Keeps the hit points of the last keep_ticks observations (>= 1), of hits
+  // of `kind` (static by default; the fleet's knot breaker keeps robots too).
+  explicit HitMemory(int64_t keep_ticks, HitKind kind = HitKind::kStatic);
 
-  // Adds this observation's static hits (world frame) and forgets old ones.
+  // Adds this observation's hits of the kind (world frame) and forgets old ones.
   void update(const Observation& observation);
   // The remembered points in the robot frame of `observation` (x forward, y left).
   std::vector<Eigen::Vector2d> local_points(const Observation& observation) const;
@@ -31,6 +32,7 @@ class StaticHitMemory {
     int64_t tick;
   };
   int64_t keep_ticks_;
+  HitKind kind_;
   int64_t tick_{0};
   std::deque<Stamped> points_;
 };

@@ -20,3 +20,5 @@ fleet_add_test(agent_speed_profile_test SOURCES speed_profile_test.cc LIBS fleet
 fleet_add_test(agent_bug2_test SOURCES bug2_test.cc LIBS agent_test_support)
 fleet_add_test(agent_dwa_test SOURCES dwa_test.cc LIBS agent_test_support)
 fleet_add_test(agent_way_test SOURCES way_test.cc LIBS agent_test_support)
+fleet_add_test(agent_knot_test SOURCES knot_test.cc LIBS agent_test_support)
+fleet_add_test(agent_robot_agent_test SOURCES robot_agent_test.cc LIBS fleet_robot_agent)

@@ -235,7 +235,7 @@ TEST(AgentHullGuardTest, ATurnVeryCloseVetoesDrivesOnToWhereItIsFree) {
 }
 
 TEST(AgentHullGuardTest, MemoryForgetsOldHitsAndMovesWithTheRobot) {
-  StaticHitMemory dut(3);
+  HitMemory dut(3);
   Observation o = clear_observation();
   dut.update(hit(o, kFront, 2.0));
   Observation moved = clear_observation();
@@ -247,7 +247,7 @@ TEST(AgentHullGuardTest, MemoryForgetsOldHitsAndMovesWithTheRobot) {
   EXPECT_NEAR(local[0].y(), -1.5, 1e-9) << "the point is now on the right";
   for (int i = 0; i < 3; ++i) dut.update(clear_observation());
   EXPECT_EQ(dut.size(), 0u);
-  EXPECT_THROW(StaticHitMemory(0), std::invalid_argument);
+  EXPECT_THROW(HitMemory(0), std::invalid_argument);
 }
 
 TEST(AgentHullGuardTest, FleetControllerWillNotTurnIntoACornerItSawAMomentAgo) {
