@@ -285,9 +285,7 @@ Command FleetController::seek(const Observation& o, uint32_t mask, uint32_t dyna
 
   // Only robots on that side, nothing static close: in a knot of robots turning
   // away turns into the next one.
-  if (p.diagonal_pass && diagonal_side_ != 0 &&
-      static_cast<double>(diagonal_ticks_) * p.control_dt_s > p.diagonal_pass_after_s &&
-      (mask & ~side_rays(diagonal_side_)) == 0 && (mask & ~dynamic & kLevel1Mask) == 0) {
+  if (diagonal_passing() && (mask & ~side_rays(diagonal_side_)) == 0 && (mask & ~dynamic & kLevel1Mask) == 0) {
     return pass_diagonal_robot(o, mask);
   }
 
@@ -423,6 +421,11 @@ void FleetController::track_diagonal_robot(uint32_t mask, uint32_t dynamic) {
     diagonal_side_ = 0;
     diagonal_ticks_ = 0;
   }
+}
+
+bool FleetController::diagonal_passing() const {
+  return params_.diagonal_pass && diagonal_side_ != 0 &&
+         static_cast<double>(diagonal_ticks_) * params_.control_dt_s > params_.diagonal_pass_after_s;
 }
 
 Command FleetController::pass_diagonal_robot(const Observation& o, uint32_t mask) const {
@@ -716,7 +719,10 @@ std::optional<Command> FleetController::follow_way(const Observation& o, const O
       command.forward_force_n = speed_force_n(p.back_off_mps, o.forward_speed_mps, p.damping_avoid, p);
       return command;
     }
-    if (mask & kLevel1Mask) return seek(g, mask, dynamic & mask);
+    // Passing a robot held off one front corner, the short diagonal just
+    // clear: goal seeking would turn back into it (and the short diagonal
+    // turn away again, tick after tick, for good); seek passes it.
+    if ((mask & kLevel1Mask) || diagonal_passing()) return seek(g, mask, dynamic & mask);
     Command command = fleet_goal_seeking(p, g);
     const double slow_mps = lane_ticks_left_ > 0 && (dynamic & kLevel1Mask) == 0 ? p.v_safe_mps
                                                                                   : p.v_safe_mps * p.dynamic_slow_factor;

@@ -72,6 +72,8 @@ class FleetController : public Controller {
   Command pass_alongside(const Observation& observation, uint32_t mask) const;
   // Counts how long a robot has been on one short diagonal (diagonal_pass).
   void track_diagonal_robot(uint32_t mask, uint32_t dynamic);
+  // A robot has been on one short diagonal for diagonal_pass_after_s (diagonal_pass).
+  bool diagonal_passing() const;
   Command pass_diagonal_robot(const Observation& observation, uint32_t mask) const;
   bool dynamic_ahead(const Observation& observation) const;
   // A turn on the spot Very-Close vetoed: drive forward or back to where it is free.

@@ -1,6 +1,7 @@
 // The fleet controller's knot breaker (knot_break): robots that hold each
 // other up on their ways draw, each from its own stream, to stand (yield) or to
-// go on with robots at the thesis' single thresholds.
+// go on with robots at the thesis' single thresholds; and two robots that
+// cross in a door, passing each other's front corner (diagonal_pass).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -126,37 +127,47 @@ TEST(AgentKnotTest, HeldUpByAStaticObstacleThereIsNoDraw) {
   }
 }
 
-// Two robots meet in a 6 m door, each coming from the side the other leaves
-// by: each keeps right, so their ways cross in the door, and nose to nose at
-// the doubled thresholds neither gets by (the knots of doorway_8).
-class AgentKnotDoorTest : public ::testing::Test {
+// Two robots in a 6 m door: a wall across x = 0, open for |y| < 3. (The knot
+// breaker's own door is an integration test: tests/integration/controller_test.cc.)
+class AgentDoorTest : public ::testing::Test {
  protected:
-  bool run(bool knot_break) {
+  void SetUp() override {
     sim_.add_box(testing::SimBox{{0.0, 9.0}, {0.25, 6.0}, 0.0});   // y from 3 to 15
     sim_.add_box(testing::SimBox{{0.0, -9.0}, {0.25, 6.0}, 0.0});  // y from -15 to -3
+    // The 30 x 30 m arena's walls: no way round the wall.
+    sim_.add_box(testing::SimBox{{0.0, 15.5}, {16.0, 0.5}, 0.0});
+    sim_.add_box(testing::SimBox{{0.0, -15.5}, {16.0, 0.5}, 0.0});
+    sim_.add_box(testing::SimBox{{15.5, 0.0}, {0.5, 16.0}, 0.0});
+    sim_.add_box(testing::SimBox{{-15.5, 0.0}, {0.5, 16.0}, 0.0});
+  }
+  // Robot 0 from `start` to `goal`, robot 1 the same turned by 180 degrees;
+  // without the knot breaker, so what passes is the rules alone.
+  void add_pair(Eigen::Vector2d start, Eigen::Vector2d goal) {
     for (int id = 0; id < 2; ++id) {
       ControllerParams params;
-      params.knot_break = knot_break;
-      params.knot_seed = id;  // as fleet-agent sets it
-      const double side = id == 0 ? 1.0 : -1.0;
-      sim_.add_robot({-8.0 * side, 2.0 * side}, id == 0 ? 0.0 : kPi, {8.0 * side, 2.0 * side},
-                     make_controller("fleet", params));
+      params.knot_break = false;
+      const double s = id == 0 ? 1.0 : -1.0;
+      const Eigen::Vector2d to_goal = s * (goal - start);  // each starts facing its goal
+      sim_.add_robot(s * start, std::atan2(to_goal.y(), to_goal.x()), s * goal, make_controller("fleet", params));
     }
-    return sim_.run(120.0);
+  }
+  void expect_no_contact() {
+    for (const testing::SimRobot& robot : sim_.robots()) {
+      EXPECT_EQ(robot.robot_collisions, 0);
+      EXPECT_EQ(robot.static_collisions, 0);
+    }
   }
   testing::WorldHarness sim_;
 };
 
-TEST_F(AgentKnotDoorTest, TheDrawLetsBothThroughWithoutAContact) {
-  EXPECT_TRUE(run(true)) << "both through the door within 120 s";
-  for (const testing::SimRobot& robot : sim_.robots()) {
-    EXPECT_EQ(robot.robot_collisions, 0);
-    EXPECT_EQ(robot.static_collisions, 0);
-  }
-}
-
-TEST_F(AgentKnotDoorTest, WithoutTheDrawTheyStandInTheDoor) {
-  EXPECT_FALSE(run(false)) << "the deadlock the knot breaker is for";
+// Each coming from the side the other leaves by, keeping right: their ways
+// cross in the door, and each ends beside the other's front corner. Goal
+// seeking turned back into the robot the short diagonal had just turned it
+// away from, tick after tick: both stood there 120 s (diagonal_pass in a lane).
+TEST_F(AgentDoorTest, CrossingInTheDoorBothPassWithoutTurningBackIntoEachOther) {
+  add_pair({-8.0, 4.0}, {8.0, 4.0});
+  EXPECT_TRUE(sim_.run(60.0)) << "both through within 60 s";
+  expect_no_contact();
 }
 
 }  // namespace

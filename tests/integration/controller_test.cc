@@ -1,5 +1,6 @@
-// The controllers in the real world: one robot through the thesis scenes, and
-// head-on, crossing and antipodal fleets getting past each other.
+// The controllers in the real world: one robot through the thesis scenes,
+// head-on, crossing and antipodal fleets getting past each other, and two
+// robots head-on in a door.
 #include <gtest/gtest.h>
 
 #include "tests/integration/fleet_run.h"
@@ -88,6 +89,32 @@ std::vector<Case> fleet_cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(HeadOnCrossingAntipodal, Fleet, ::testing::ValuesIn(fleet_cases()), case_name);
+
+// Two robots head-on in a door (scenarios/door_head_on.yaml): the fleet
+// controller's knot breaker draws which one stands while the other goes on.
+nlohmann::json run_door(const std::string& name, std::vector<std::string> agent_args) {
+  RunSpec spec{test_scenario("door_head_on"), 2, {}};
+  spec.agent_args = std::move(agent_args);
+  FleetRun run(name, spec);
+  run.start();
+  EXPECT_EQ(run.finish(), 0);
+  EXPECT_TRUE(run.leftovers().empty());
+  return run.summary();
+}
+
+TEST(Knot, HeadOnInADoorTheDrawLetsBothThroughWithoutTouching) {
+  const auto summary = run_door("knot_break_on", {"--controller", "fleet"});
+  EXPECT_EQ(summary["outcome"], "all_reached") << summary.dump(2);
+  for (const auto& robot : summary["robots"]) {
+    EXPECT_EQ(robot["collisions"]["robot"], 0) << robot.dump();
+    EXPECT_EQ(robot["collisions"]["static"], 0) << robot.dump();
+  }
+}
+
+TEST(Knot, HeadOnInADoorWithoutTheDrawOneIsStillThereAtMaxTime) {
+  const auto summary = run_door("knot_break_off", {"--controller", "fleet", "--param", "knot_break=0"});
+  EXPECT_EQ(summary["outcome"], "timeout") << "the knot the draw is for: " << summary.dump(2);
+}
 
 }  // namespace
 }  // namespace fleet::testing
