@@ -117,6 +117,8 @@ struct ControllerParams {
   double knot_go_s{8.0};             // ... how long a robot that drew "go" counts robots at the thesis' single thresholds
   double knot_yield_s{4.0};          // ... a robot that drew "yield" stands 0.5-1.5 times this long
   double knot_seed{0.0};             // ... the draws' stream; fleet-agent sets the robot id unless it is given
+  bool parked_guess{true};           // a stall among robots after three in a row files them on the map as guesses ...
+  double parked_forget_s{30.0};      // ... forgotten (with every guess) this long after
   bool edge_past{false};             // on a way, a corner on one short diagonal: edge past it, no Backward Move
   bool map_turn_guard{false};        // on a way, turns on the spot are checked against the map's hits
   double map_guard_margin_m{0.2};    // ... with this margin: no turn on the spot brings the hull this near a hit on the map

@@ -26,6 +26,8 @@ constexpr double kDegToRad = kPi / 180.0;
 // that side's rays may see no robot before the count starts again.
 constexpr double kDiagonalPassTurnRadps = 0.5;
 constexpr double kDiagonalForget_s = 1.0;
+// parked_guess: robots are filed on the map at a stall among them after this many in a row.
+constexpr int kParkedAfterStalls = 3;
 // knot_break: a robot that goes on past others keeps its hull this long clear
 // of where the rays last saw them (they stand or move slowly in a knot).
 constexpr double kKnotRobotMemory_s = 1.0;
@@ -565,6 +567,28 @@ void FleetController::draw_knot_role() {
   knot_ticks_left_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(hold_s / p.control_dt_s)));
 }
 
+void FleetController::guess_parked_robots(const Observation& o) {
+  // File the robots the rays see near as guesses, from each hit to a half
+  // extent beyond it, away from walls: among walls (a door, its queues) they
+  // would close the way the robots are waiting for. Forgotten parked_forget_s
+  // later, with every other guess (robots that were only queued move on).
+  const ControllerParams& p = params_;
+  const Eigen::Vector2d position(o.x_m, o.y_m);
+  map_points_.clear();  // which cells is decided before any is filed: a guess makes its neighbours near
+  for (const RayReading& ray : o.rays) {
+    const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
+    if (ray.hit != HitKind::kRobot || clearance_m >= p.plan_lookahead_m) continue;
+    const Eigen::Vector2d direction(std::cos(o.yaw_rad + ray.angle_rad), std::sin(o.yaw_rad + ray.angle_rad));
+    for (double beyond_m = 0.0; beyond_m <= p.robot_half_extent_m + 1e-9; beyond_m += 0.5 * p.plan_cell_m) {
+      const Eigen::Vector2d point = position + (ray.range_m + beyond_m) * direction;
+      const Eigen::Vector2i cell = map_->cell_of(point);
+      if (map_->inside(cell.x(), cell.y()) && !map_->near_obstacle(cell.x(), cell.y())) map_points_.push_back(point);
+    }
+  }
+  for (const Eigen::Vector2d& point : map_points_) map_->mark_guessed(point);
+  parked_ticks_left_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(p.parked_forget_s / p.control_dt_s)));
+}
+
 bool FleetController::update_way(const Observation& o) {
   const ControllerParams& p = params_;
   const Eigen::Vector2d position(o.x_m, o.y_m);
@@ -579,6 +603,7 @@ bool FleetController::update_way(const Observation& o) {
     replan(o);
   }
   if (map_->add_static_hits(o)) map_changed_ = true;
+  if (parked_ticks_left_ > 0 && --parked_ticks_left_ == 0 && map_->clear_guesses() > 0) map_changed_ = true;
   if (replan_ticks_left_ > 0) --replan_ticks_left_;
   if (retry_ticks_left_ > 0) --retry_ticks_left_;
   const bool blocked_ahead = !path_.empty() && path_blocked_ahead(*map_, path_, path_index_, 10.0);
@@ -618,6 +643,9 @@ bool FleetController::update_way(const Observation& o) {
       robots = robots || (ray.hit == HitKind::kRobot && clearance_m < 2.0 * p.plan_lookahead_m);
     }
     if (robots && p.knot_break) draw_knot_role();
+    // Held up by robots stall after stall: the way may lead past one parked
+    // at its goal, closer than the rules let the robot drive.
+    if (robots && p.parked_guess && stalls_ >= kParkedAfterStalls) guess_parked_robots(o);
     if (++stalls_ >= 2) seen_near = false;
     if (traffic) seen_near = true;
     const double c = std::cos(o.yaw_rad);

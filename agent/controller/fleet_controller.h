@@ -82,6 +82,8 @@ class FleetController : public Controller {
   void reset_progress(double distance_m);
   // Stalled among robots: draw to yield (stand) or to go (robots at single thresholds).
   void draw_knot_role();
+  // Files the robots the rays see near as guesses on the map (parked_guess).
+  void guess_parked_robots(const Observation& observation);
   MovingAction assess_moving(const Observation& observation) const;
   std::optional<Command> respond_to_moving(const Observation& observation, uint32_t mask);
   // With tracked moving bodies: the command's speed changed to the first of a
@@ -149,6 +151,7 @@ class FleetController : public Controller {
   KnotRole knot_role_{KnotRole::kNone};
   int64_t knot_ticks_left_{0};   // the knot role lasts this many more ticks
   int64_t knot_draws_{0};        // draws made: the index of the next in the stream
+  int64_t parked_ticks_left_{0}; // guesses of parked robots are forgotten after this many more ticks
   Observation guided_;
   std::vector<Eigen::Vector2d> map_points_;  // scratch: the map's hits near the robot
   std::vector<Eigen::Vector2d> arc_points_;  // scratch: obstacle points in the robot frame

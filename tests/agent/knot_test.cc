@@ -1,7 +1,8 @@
 // The fleet controller's knot breaker (knot_break): robots that hold each
 // other up on their ways draw, each from its own stream, to stand (yield) or to
-// go on with robots at the thesis' single thresholds; and two robots that
-// cross in a door, passing each other's front corner (diagonal_pass).
+// go on with robots at the thesis' single thresholds; robots that hold one up
+// stall after stall filed on the map for a while (parked_guess); and two
+// robots that cross in a door, passing each other's front corner (diagonal_pass).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -125,6 +126,52 @@ TEST(AgentKnotTest, HeldUpByAStaticObstacleThereIsNoDraw) {
     dut.step(o);
     ASSERT_EQ(dut.knot_role(), KnotRole::kNone) << i;
   }
+}
+
+// A robot held up by a robot 3 m ahead, stall after stall (the knot breaker
+// off, so it never stands and the stalls come every plan_stuck_s).
+FleetController held_for(ControllerParams params, const Observation& o, double seconds) {
+  params.knot_break = false;
+  FleetController dut{params};
+  const int ticks = static_cast<int>(std::ceil(seconds / params.control_dt_s));
+  for (int i = 0; i < ticks; ++i) dut.step(o);
+  return dut;
+}
+
+bool occupied_at(const FleetController& dut, double x_m, double y_m) {
+  const Eigen::Vector2i cell = dut.map()->cell_of({x_m, y_m});
+  return dut.map()->occupied(cell.x(), cell.y());
+}
+
+TEST(AgentParkedGuessTest, HeldUpByARobotStallAfterStallItFilesTheRobotAsAGuessForAWhile) {
+  ControllerParams params;
+  const Observation o = held_by_robot();  // its face 3 m ahead, its body to 4 m
+  // Three stalls file nothing; the fourth files the robot.
+  const FleetController three = held_for(params, o, 3.5 * params.plan_stuck_s);
+  EXPECT_EQ(three.map()->occupied_cells(), 0);
+  const FleetController four = held_for(params, o, 4.5 * params.plan_stuck_s);
+  EXPECT_GT(four.map()->guessed_cells(), 0);
+  EXPECT_TRUE(occupied_at(four, 3.0, 0.0));
+  EXPECT_TRUE(occupied_at(four, 3.6, 0.0));
+  // parked_forget_s after the last filing, the guesses are gone (the next
+  // stall files them again, so look just before it).
+  params.parked_forget_s = 2.0;
+  const FleetController forgot = held_for(params, o, 4.5 * params.plan_stuck_s + params.parked_forget_s);
+  EXPECT_FALSE(occupied_at(forgot, 3.0, 0.0));
+  params.parked_guess = false;
+  EXPECT_EQ(held_for(params, o, 4.5 * params.plan_stuck_s).map()->occupied_cells(), 0);
+}
+
+TEST(AgentParkedGuessTest, NearWallsTheRobotIsNotFiled) {
+  ControllerParams params;
+  Observation o = held_by_robot();
+  // Walls either side of the robot ahead, at (2.12, +-2.12): within plan_soft_m
+  // (2.6 m) of its near face, not of its far side.
+  hit(o, kFrontLeftShort, 3.0, HitKind::kStatic);
+  hit(o, kFrontRightShort, 3.0, HitKind::kStatic);
+  const FleetController dut = held_for(params, o, 4.5 * params.plan_stuck_s);
+  EXPECT_FALSE(occupied_at(dut, 3.0, 0.0)) << "a door's robots would close the door";
+  EXPECT_GT(dut.map()->guessed_cells(), 0) << "its far side, away from the walls, is filed";
 }
 
 // Two robots in a 6 m door: a wall across x = 0, open for |y| < 3. (The knot
