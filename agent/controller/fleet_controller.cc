@@ -177,15 +177,6 @@ std::optional<Command> FleetController::respond_to_moving(const Observation& o, 
   return command;
 }
 
-Command stand_still(const ControllerParams& p, const Observation& o) {
-  Command command;
-  command.behavior = Behavior::kStop;
-  command.linear_damping = p.damping_avoid;
-  command.forward_force_n = speed_force_n(0.0, o.forward_speed_mps, p.damping_avoid, p);
-  command.turn_force_n = yaw_rate_turn_force_n(0.0, o.yaw_rate_radps, p);
-  return command;
-}
-
 Command fleet_goal_seeking(const ControllerParams& p, const Observation& o) {
   const double error_rad = heading_error_rad(o);
   const double cone_rad = p.drive_cone_deg * kDegToRad;
@@ -931,7 +922,7 @@ Command FleetController::step(const Observation& o) {
     if (yielded) {
       command = *yielded;
     } else if (knot_role_ == KnotRole::kYield && on_way_) {
-      command = stand_still(params_, o);
+      command = stop_at_goal(params_, o);  // brake to a stand, heading held, as at the goal
     } else if (const std::optional<Command> arc = on_way_ ? follow_way(o, aim, rays, dynamic) : std::nullopt) {
       command = *arc;
       arc_chosen = params_.way_arcs;

@@ -15,6 +15,11 @@
 //    not yet seen closed. On a way, static hits count for Table 3.1 only when
 //    they come within plan_emergency_m of the hull; robots ahead shift the
 //    robot right of the way (keep right, lane_offset_m);
+//  - robots that hold each other up on their ways (a knot): at a stall each
+//    draws from its own stream (knot_seed) to stand for a while or to go on
+//    with robots at the thesis' single thresholds (knot_break); after three
+//    stalls in a row the robots in view, away from walls, go on the map as
+//    guesses for a while (parked_guess: a robot parked at its goal on the way);
 //  - without a way (outside the map, or every way seen closed), escape from
 //    traps: avoiding without progress for stuck_time_s starts a bug-style wall
 //    following that remembers the goal distance at entry and leaves only once
@@ -156,9 +161,6 @@ class FleetController : public Controller {
   std::vector<Eigen::Vector2d> map_points_;  // scratch: the map's hits near the robot
   std::vector<Eigen::Vector2d> arc_points_;  // scratch: obstacle points in the robot frame
 };
-
-// Brake to a stand, heading held.
-Command stand_still(const ControllerParams& params, const Observation& observation);
 
 // Fleet goal seeking: on-the-spot turn outside drive_cone_deg, else steer
 // while driving; speed limited so it can brake at a_s before the goal.
