@@ -565,7 +565,7 @@ void FleetController::guess_parked_robots(const Observation& o) {
   // later, with every other guess (robots that were only queued move on).
   const ControllerParams& p = params_;
   const Eigen::Vector2d position(o.x_m, o.y_m);
-  map_points_.clear();  // which cells is decided before any is filed: a guess makes its neighbours near
+  std::vector<Eigen::Vector2d> filed;  // which cells is decided before any is filed: a guess makes its neighbours near
   for (const RayReading& ray : o.rays) {
     const double clearance_m = ray.range_m - hull_offset_m(p.robot_half_extent_m, ray.angle_rad);
     if (ray.hit != HitKind::kRobot || clearance_m >= p.plan_lookahead_m) continue;
@@ -573,10 +573,10 @@ void FleetController::guess_parked_robots(const Observation& o) {
     for (double beyond_m = 0.0; beyond_m <= p.robot_half_extent_m + 1e-9; beyond_m += 0.5 * p.plan_cell_m) {
       const Eigen::Vector2d point = position + (ray.range_m + beyond_m) * direction;
       const Eigen::Vector2i cell = map_->cell_of(point);
-      if (map_->inside(cell.x(), cell.y()) && !map_->near_obstacle(cell.x(), cell.y())) map_points_.push_back(point);
+      if (map_->inside(cell.x(), cell.y()) && !map_->near_obstacle(cell.x(), cell.y())) filed.push_back(point);
     }
   }
-  for (const Eigen::Vector2d& point : map_points_) map_->mark_guessed(point);
+  for (const Eigen::Vector2d& point : filed) map_->mark_guessed(point);
   parked_ticks_left_ = std::max<int64_t>(1, static_cast<int64_t>(std::ceil(p.parked_forget_s / p.control_dt_s)));
 }
 
@@ -937,12 +937,10 @@ Command FleetController::step(const Observation& o) {
   }
   // An arc has checked the whole footprint against every known hit already.
   if (!arc_chosen) {
-    std::vector<Eigen::Vector2d> guarded = memory_.local_points(o);
-    if (knot_role_ == KnotRole::kGo) {
-      const std::vector<Eigen::Vector2d> robots = robot_memory_.local_points(o);
-      guarded.insert(guarded.end(), robots.begin(), robots.end());
-    }
-    apply_hull_guard(params_, guarded, o.yaw_rate_radps, o.forward_speed_mps, command);
+    guard_points_.clear();
+    memory_.append_local_points(o, guard_points_);
+    if (knot_role_ == KnotRole::kGo) robot_memory_.append_local_points(o, guard_points_);
+    apply_hull_guard(params_, guard_points_, o.yaw_rate_radps, o.forward_speed_mps, command);
     if (on_way_ && params_.map_turn_guard && std::abs(o.forward_speed_mps) < params_.back_off_mps) {
       // Turning on the spot, the corners sweep where no ray looks now: check
       // such turns against every hit the map holds.

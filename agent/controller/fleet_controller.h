@@ -160,6 +160,7 @@ class FleetController : public Controller {
   Observation guided_;
   std::vector<Eigen::Vector2d> map_points_;  // scratch: the map's hits near the robot
   std::vector<Eigen::Vector2d> arc_points_;  // scratch: obstacle points in the robot frame
+  std::vector<Eigen::Vector2d> guard_points_;  // scratch: the hull guard's remembered hits, robot frame
 };
 
 // Fleet goal seeking: on-the-spot turn outside drive_cone_deg, else steer

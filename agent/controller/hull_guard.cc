@@ -26,12 +26,16 @@ void HitMemory::update(const Observation& o) {
 }
 
 std::vector<Eigen::Vector2d> HitMemory::local_points(const Observation& o) const {
+  std::vector<Eigen::Vector2d> local;
+  append_local_points(o, local);
+  return local;
+}
+
+void HitMemory::append_local_points(const Observation& o, std::vector<Eigen::Vector2d>& out) const {
   const Eigen::Matrix2d to_robot = Eigen::Rotation2Dd(o.yaw_rad).toRotationMatrix().transpose();
   const Eigen::Vector2d origin(o.x_m, o.y_m);
-  std::vector<Eigen::Vector2d> local;
-  local.reserve(points_.size());
-  for (const Stamped& p : points_) local.push_back(to_robot * (p.world_m - origin));
-  return local;
+  out.reserve(out.size() + points_.size());
+  for (const Stamped& p : points_) out.push_back(to_robot * (p.world_m - origin));
 }
 
 bool forward_blocked(const std::vector<Eigen::Vector2d>& points, double half_m, double margin_m) {

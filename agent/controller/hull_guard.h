@@ -24,6 +24,8 @@ class HitMemory {
   void update(const Observation& observation);
   // The remembered points in the robot frame of `observation` (x forward, y left).
   std::vector<Eigen::Vector2d> local_points(const Observation& observation) const;
+  // The same, appended to `out` (a caller's scratch: no allocation per tick).
+  void append_local_points(const Observation& observation, std::vector<Eigen::Vector2d>& out) const;
   size_t size() const { return points_.size(); }
 
  private:
